@@ -2,6 +2,8 @@
 //   .batch_aos     pointer + count on the arrays of structs (automatic path)
 //   .batch_soa     the structure-of-arrays types (automatic path)
 //   .batch_scalar  pointer + count, batch_path::scalar forced (the portable fallback)
+//   slerp.fast_batch_*  the batch slerp_fast, the same three ways; like slerp.fast, compared
+//                       with GLM's (accurate) slerp, the thing it replaces
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -92,6 +94,31 @@ void register_batch() {
     orient::quat_soa<T> out(n);
     run(s, out.x, [&] {
       orient::slerp(a, b, d.t, out);
+      benchmark::DoNotOptimize(out.y.data());
+      benchmark::DoNotOptimize(out.z.data());
+      benchmark::DoNotOptimize(out.w.data());
+    });
+  });
+
+  add("slerp.fast_batch_aos", ty, "orient", [](benchmark::State& s, std::size_t n) {
+    const inputs<T>& d = data<T>(n);
+    std::vector<q_t> out(n);
+    run(s, out, [&] { orient::slerp_fast(d.q0.data(), d.q1.data(), d.t.data(), out.data(), n); });
+  });
+  add("slerp.fast_batch_scalar", ty, "orient", [](benchmark::State& s, std::size_t n) {
+    const inputs<T>& d = data<T>(n);
+    std::vector<q_t> out(n);
+    run(s, out, [&] {
+      orient::slerp_fast(d.q0.data(), d.q1.data(), d.t.data(), out.data(), n,
+                         orient::batch_path::scalar);
+    });
+  });
+  add("slerp.fast_batch_soa", ty, "orient", [](benchmark::State& s, std::size_t n) {
+    const inputs<T>& d = data<T>(n);
+    const orient::quat_soa<T> a(d.q0.data(), n), b(d.q1.data(), n);
+    orient::quat_soa<T> out(n);
+    run(s, out.x, [&] {
+      orient::slerp_fast(a, b, d.t, out);
       benchmark::DoNotOptimize(out.y.data());
       benchmark::DoNotOptimize(out.z.data());
       benchmark::DoNotOptimize(out.w.data());

@@ -31,23 +31,32 @@ struct tol;
 // slerp: batch vs orient::slerp, and batch vs a long-double reference, as the angle of
 // the rotation between the results (radians). Measured worst cases over these inputs and
 // over 10⁶ pairs in bench/accuracy.cpp (AVX2 path): float 3.6e-7, double 5.9e-16.
+// slerp_fast: batch vs the long-double reference (the bound slerp_fast documents: its
+// polynomial's 2.4e-7 rad plus rounding), vs orient::slerp_fast (the lanes differ from it
+// by rounding only) and vs orient::slerp (both errors).
 template <>
 struct tol<float> {
   static constexpr long double rotate = 8 * 1.1920929e-7L;
   static constexpr long double slerp_ref = 4.0e-7L;
   static constexpr long double slerp_vs_scalar = 4.5e-7L;
+  static constexpr long double fast_ref = 6.0e-7L;
+  static constexpr long double fast_vs_scalar = 4.5e-7L;
 };
 template <>
 struct tol<double> {
   static constexpr long double rotate = 8 * 2.220446049250313e-16L;
   static constexpr long double slerp_ref = 8.0e-16L;
   static constexpr long double slerp_vs_scalar = 1.0e-15L;
+  static constexpr long double fast_ref = 2.6e-7L;
+  static constexpr long double fast_vs_scalar = 1.5e-15L;
 };
 template <>
 struct tol<long double> {
   static constexpr long double rotate = 8 * std::numeric_limits<long double>::epsilon();
   static constexpr long double slerp_ref = 64 * std::numeric_limits<long double>::epsilon();
   static constexpr long double slerp_vs_scalar = 64 * std::numeric_limits<long double>::epsilon();
+  static constexpr long double fast_ref = 2.6e-7L;
+  static constexpr long double fast_vs_scalar = 0;  // scalar path only: bit for bit
 };
 
 const std::size_t counts[] = {0, 1, 7, 8, 9, 1000};
@@ -132,8 +141,18 @@ quat<T> rounded_ref(const quat<T>& a, const quat<T>& b, T t) {
   const quat<long double> r = ref_slerp(a, b, t);
   return quat<T>::from_xyzw(T(r.x), T(r.y), T(r.z), T(r.w));
 }
+/// scalar_fn: the function the batch result is compared with (orient::slerp by default).
 template <class T>
-batch_error errors(const pairs<T>& P, std::size_t i, T t, const quat<T>& got) {
+quat<T> scalar_slerp(const quat<T>& a, const quat<T>& b, T t) {
+  return orient::slerp(a, b, t);
+}
+template <class T>
+quat<T> scalar_slerp_fast(const quat<T>& a, const quat<T>& b, T t) {
+  return orient::slerp_fast(a, b, t);
+}
+template <class T>
+batch_error errors(const pairs<T>& P, std::size_t i, T t, const quat<T>& got,
+                   quat<T> (*scalar_fn)(const quat<T>&, const quat<T>&, T) = scalar_slerp<T>) {
   const quat<T>& a = P.a[i];
   const quat<T>& b = P.b[i];
   if (P.orthogonal[i]) {
@@ -141,7 +160,7 @@ batch_error errors(const pairs<T>& P, std::size_t i, T t, const quat<T>& got) {
                                     orient_test::rotation_angle_error(got, rounded_ref(a, -b, t)));
     return batch_error{e, 0, true};
   }
-  const quat<T> scalar = orient::slerp(a, b, t);
+  const quat<T> scalar = scalar_fn(a, b, t);
   return batch_error{orient_test::rotation_angle_error(got, rounded_ref(a, b, t)),
                      orient_test::rotation_angle_error(got, scalar),
                      orient::dot(got, scalar) >= T(0)};
@@ -377,6 +396,184 @@ TYPED_TEST(Batch, ShortSoaOutputIsNotOverrun) {
   ASSERT_EQ(out.size(), 4u);
   for (std::size_t i = 0; i < 4; ++i)
     EXPECT_TRUE(orient_test::near(out.get(i), in[i], tol<T>::rotate));
+}
+
+// ---- slerp_fast ----
+
+TYPED_TEST(Batch, SlerpFastMatchesScalarFastAndSlerp) {
+  using T = TypeParam;
+  const pairs<T> P(1001, 31);
+  const quat<T> sentinel = quat<T>::from_xyzw(T(5), T(5), T(5), T(5));
+  long double worst_ref = 0, worst_scalar = 0, worst_slerp = 0;
+  for (batch_path path : paths) {
+    for (std::size_t n : counts) {
+      const T t1 = T(0.7);
+      std::vector<quat<T>> out(n + 1, sentinel), out1(n + 1, sentinel);
+      orient::slerp_fast(P.a.data(), P.b.data(), P.t.data(), out.data(), n, path);
+      orient::slerp_fast(P.a.data(), P.b.data(), t1, out1.data(), n, path);
+      orient::quat_soa<T> sa(P.a.data(), n), sb(P.b.data(), n), so(n), so1(n);
+      const std::vector<T> ts(P.t.begin(), P.t.begin() + static_cast<std::ptrdiff_t>(n));
+      orient::slerp_fast(sa, sb, ts, so, path);
+      orient::slerp_fast(sa, sb, t1, so1, path);
+      for (std::size_t i = 0; i < n; ++i) {
+        const quat<T> got[4] = {out[i], so.get(i), out1[i], so1.get(i)};
+        for (int k = 0; k < 4; ++k) {
+          const T t = k < 2 ? P.t[i] : t1;
+          const batch_error e = errors(P, i, t, got[k], scalar_slerp_fast<T>);
+          const batch_error es = errors(P, i, t, got[k]);
+          worst_ref = std::fmax(worst_ref, e.ref);
+          worst_scalar = std::fmax(worst_scalar, e.scalar);
+          worst_slerp = std::fmax(worst_slerp, es.scalar);
+          ASSERT_TRUE(e.same_sign && es.same_sign) << "i=" << i << ": not slerp's representative";
+          ASSERT_LE(e.ref, tol<T>::fast_ref) << "n=" << n << " i=" << i << " k=" << k;
+          ASSERT_LE(e.scalar, tol<T>::fast_vs_scalar) << "n=" << n << " i=" << i << " k=" << k;
+          ASSERT_LE(es.scalar, tol<T>::fast_ref + tol<T>::slerp_ref) << "n=" << n << " i=" << i;
+          ASSERT_TRUE(orient_test::near(static_cast<long double>(orient::norm(got[k])), 1.0L,
+                                        4 * tol<T>::rotate));
+        }
+      }
+      EXPECT_EQ(out[n], sentinel) << "wrote past n=" << n;
+      EXPECT_EQ(out1[n], sentinel) << "wrote past n=" << n;
+    }
+  }
+  EXPECT_LE(worst_ref, tol<T>::fast_ref);
+  EXPECT_LE(worst_scalar, tol<T>::fast_vs_scalar);
+  EXPECT_LE(worst_slerp, tol<T>::fast_ref + tol<T>::slerp_ref);
+  // The comparisons can fail: the kernels are not exact (long double: the scalar path
+  // only, bit for bit, so its error to slerp_fast is 0).
+  EXPECT_GT(worst_ref, 0.0L);
+}
+
+/// slerp_fast lanes on many random pairs (both layouts, per-pair t over [0, 1]): the
+/// documented bound against the long-double reference.
+TYPED_TEST(Batch, SlerpFastBoundOnManyPairs) {
+  using T = TypeParam;
+  orient_test::rng<T> r(32);
+  const std::size_t n = 20000;
+  std::vector<quat<T>> a(n), b(n), out(n);
+  std::vector<T> t(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    a[i] = r.unit_quat();
+    b[i] = i % 2 ? r.unit_quat() : r.quat_near(a[i], T(0.1));
+    if (i % 4 == 3) b[i] = -b[i];
+    t[i] = r.uniform(T(0), T(1));
+  }
+  orient::slerp_fast(a.data(), b.data(), t.data(), out.data(), n);
+  long double worst = 0, worst_scalar = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    worst =
+        std::fmax(worst, orient_test::rotation_angle_error(out[i], rounded_ref(a[i], b[i], t[i])));
+    worst_scalar = std::fmax(worst_scalar, orient_test::rotation_angle_error(
+                                               out[i], orient::slerp_fast(a[i], b[i], t[i])));
+  }
+  EXPECT_LE(worst, tol<T>::fast_ref);
+  EXPECT_LE(worst_scalar, tol<T>::fast_vs_scalar);
+}
+
+TYPED_TEST(Batch, SlerpFastScalarPathIsSlerpFastBitForBit) {
+  using T = TypeParam;
+  const pairs<T> P(45, 33);
+  const std::size_t n = P.a.size();
+  std::vector<quat<T>> o(n), o1(n);
+  orient::slerp_fast(P.a.data(), P.b.data(), P.t.data(), o.data(), n, batch_path::scalar);
+  orient::slerp_fast(P.a.data(), P.b.data(), T(0.4), o1.data(), n, batch_path::scalar);
+  orient::quat_soa<T> sa(P.a.data(), n), sb(P.b.data(), n), so(n);
+  orient::slerp_fast(sa, sb, P.t, so, batch_path::scalar);
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(o[i], orient::slerp_fast(P.a[i], P.b[i], P.t[i])) << "i=" << i;
+    EXPECT_EQ(so.get(i), o[i]) << "i=" << i;
+    EXPECT_EQ(o1[i], orient::slerp_fast(P.a[i], P.b[i], T(0.4))) << "i=" << i;
+  }
+}
+
+TYPED_TEST(Batch, SlerpFastEndpointsEqualAndOpposite) {
+  using T = TypeParam;
+  const pairs<T> P(37, 34);
+  const std::size_t n = P.a.size();
+  const long double ulp = 2 * std::numeric_limits<T>::epsilon();
+  for (batch_path path : paths) {
+    std::vector<quat<T>> o0(n), o1(n);
+    orient::slerp_fast(P.a.data(), P.b.data(), T(0), o0.data(), n, path);
+    orient::slerp_fast(P.a.data(), P.b.data(), T(1), o1.data(), n, path);
+    for (std::size_t i = 0; i < n; ++i) {
+      const quat<T> b = orient::dot(P.a[i], P.b[i]) < T(0) ? -P.b[i] : P.b[i];
+      EXPECT_TRUE(orient_test::near(o0[i], P.a[i], ulp)) << "i=" << i;
+      if (P.orthogonal[i]) {  // either arc is shortest (see errors())
+        EXPECT_TRUE(orient_test::near(o1[i], b, ulp) || orient_test::near(o1[i], -b, ulp));
+      } else {
+        EXPECT_TRUE(orient_test::near(o1[i], b, ulp)) << "i=" << i;
+      }
+    }
+    // a == b and a == −b give a for every t
+    orient_test::rng<T> r(35);
+    std::vector<quat<T>> a, bb;
+    std::vector<T> t;
+    for (int i = 0; i < 17; ++i) {
+      const quat<T> q = r.unit_quat();
+      a.push_back(q), bb.push_back(i % 2 ? q : -q), t.push_back(r.uniform(T(0), T(1)));
+    }
+    std::vector<quat<T>> out(a.size());
+    orient::slerp_fast(a.data(), bb.data(), t.data(), out.data(), a.size(), path);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_TRUE(orient_test::near(out[i], a[i], 2 * tol<T>::rotate)) << "i=" << i;
+    }
+  }
+}
+
+TYPED_TEST(Batch, SlerpInPlace) {
+  using T = TypeParam;
+  const pairs<T> P(19, 36);
+  const std::size_t n = P.a.size();
+  for (batch_path path : paths) {
+    std::vector<quat<T>> fa = P.a, sa = P.a, fb = P.b;
+    orient::slerp_fast(fa.data(), P.b.data(), P.t.data(), fa.data(), n, path);  // out == a
+    orient::slerp_fast(P.a.data(), fb.data(), T(0.25), fb.data(), n, path);     // out == b
+    orient::slerp(sa.data(), P.b.data(), P.t.data(), sa.data(), n, path);
+    orient::quat_soa<T> s(P.a.data(), n), sb(P.b.data(), n);
+    orient::slerp_fast(s, sb, P.t, s, path);
+    std::vector<quat<T>> ef(n), ef1(n), es(n);
+    orient::slerp_fast(P.a.data(), P.b.data(), P.t.data(), ef.data(), n, path);
+    orient::slerp_fast(P.a.data(), P.b.data(), T(0.25), ef1.data(), n, path);
+    orient::slerp(P.a.data(), P.b.data(), P.t.data(), es.data(), n, path);
+    for (std::size_t i = 0; i < n; ++i) {
+      EXPECT_EQ(fa[i], ef[i]) << "i=" << i;
+      EXPECT_EQ(fb[i], ef1[i]) << "i=" << i;
+      EXPECT_EQ(sa[i], es[i]) << "i=" << i;
+      EXPECT_EQ(s.get(i), ef[i]) << "i=" << i;
+    }
+  }
+}
+
+TYPED_TEST(Batch, SlerpFastNanInNanOut) {
+  using T = TypeParam;
+  const T nan = std::numeric_limits<T>::quiet_NaN();
+  orient_test::rng<T> r(37);
+  for (batch_path path : paths) {
+    std::vector<quat<T>> a(9), b(9);
+    for (std::size_t i = 0; i < 9; ++i) a[i] = r.unit_quat(), b[i] = r.unit_quat();
+    a[2].y = nan;
+    b[5].z = nan;
+    std::vector<T> t(9, T(0.6));
+    t[8] = nan;
+    std::vector<quat<T>> o(9);
+    orient::slerp_fast(a.data(), b.data(), t.data(), o.data(), 9, path);
+    orient::quat_soa<T> sa(a.data(), 9), sb(b.data(), 9), so(9);
+    orient::slerp_fast(sa, sb, t, so, path);
+    for (std::size_t i = 0; i < 9; ++i) {
+      const bool expect_nan = i == 2 || i == 5 || i == 8;
+      for (const quat<T>& q : {o[i], so.get(i)}) {
+        EXPECT_EQ(std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z) && std::isnan(q.w),
+                  expect_nan)
+            << "i=" << i;
+        if (!expect_nan) {
+          EXPECT_FALSE(std::isnan(q.x) || std::isnan(q.w)) << "i=" << i;
+        }
+      }
+    }
+    std::vector<quat<T>> o1(9);
+    orient::slerp_fast(a.data(), a.data(), nan, o1.data(), 9, path);  // one NaN t
+    for (std::size_t i = 0; i < 9; ++i) EXPECT_TRUE(std::isnan(o1[i].w)) << "i=" << i;
+  }
 }
 
 TEST(BatchLayout, SoaTypesRoundTrip) {

@@ -4,6 +4,8 @@
 /// - rotate(q, in, out, n): n vectors by one unit quaternion (q * v, lecture 08-60..64).
 /// - rotate(qs, in, out, n): n (quaternion, vector) pairs.
 /// - slerp(a, b, t, out, n): n shortest-arc slerps (lecture 08-73..83), one t or one per pair.
+/// - slerp_fast(a, b, t, out, n): the same with orient::slerp_fast's formula (no
+///   trigonometric call, no division, no sqrt; its own error bound, stated below).
 /// Each comes with an array-of-structs entry point (pointer + count, the arrays you already
 /// have) and a structure-of-arrays one (vec3_soa, quat_soa: one array per component, the
 /// layout that SIMD lanes load directly and the faster of the two).
@@ -167,6 +169,24 @@ quat<T> slerp_one(const quat<T>& a, const quat<T>& b, T t) noexcept {
   return orient::slerp(a, b, t);
 }
 
+/// The two batch slerps as kernels for the loops: the scalar function (the scalar path,
+/// and the lanes the lane function cannot take) and whether the lane function needs t in
+/// [0, 1]. The lane functions are lane_kernel<K> (AVX2 code below).
+struct accurate_kernel {
+  static constexpr bool unit_t_only = true;
+  template <class T>
+  static quat<T> one(const quat<T>& a, const quat<T>& b, T t) noexcept {
+    return slerp_one(a, b, t);
+  }
+};
+struct fast_kernel {
+  static constexpr bool unit_t_only = false;
+  template <class T>
+  static quat<T> one(const quat<T>& a, const quat<T>& b, T t) noexcept {
+    return orient::slerp_fast(a, b, t);
+  }
+};
+
 // ---- scalar loops (every target) ----
 
 template <class T>
@@ -325,13 +345,17 @@ ORIENT_DETAIL_AVX2 inline V horner_lanes(const T (&c)[n], V u) noexcept {
   return r;
 }
 
+/// dot(a, b) without FMA (each product rounded on its own, as plain scalar code does), so
+/// that an exactly orthogonal pair gives d = 0 and keeps b, as slerp and slerp_fast do.
+template <class V>
+ORIENT_DETAIL_AVX2 inline V dot_unfused(const v4<V>& a, const v4<V>& b) noexcept {
+  return ((rounded(a.x * b.x) + rounded(a.y * b.y)) + rounded(a.z * b.z)) + rounded(a.w * b.w);
+}
+
 /// slerp_one on lanes, for t in [0, 1] in every lane (the caller checks).
 template <class T, class V>
 ORIENT_DETAIL_AVX2 inline v4<V> slerp_lanes(const v4<V>& a, const v4<V>& b0, V t) noexcept {
-  // The dot product without FMA (each product rounded on its own, as plain scalar code
-  // does), so that an exactly orthogonal pair gives d = 0 and keeps b, as slerp does.
-  const V d =
-      ((rounded(a.x * b0.x) + rounded(a.y * b0.y)) + rounded(a.z * b0.z)) + rounded(a.w * b0.w);
+  const V d = dot_unfused(a, b0);
   const V m = sign_mask_if_negative(d);
   const v4<V> b{flip(b0.x, m), flip(b0.y, m), flip(b0.z, m), flip(b0.w, m)};
   const V mx = a.x - b.x, my = a.y - b.y, mz = a.z - b.z, mw = a.w - b.w;
@@ -353,6 +377,61 @@ ORIENT_DETAIL_AVX2 inline v4<V> slerp_lanes(const v4<V>& a, const v4<V>& b0, V t
   return {fma(w0, a.x, w1 * b.x), fma(w0, a.y, w1 * b.y), fma(w0, a.z, w1 * b.z),
           fma(w0, a.w, w1 * b.w)};
 }
+
+/// orient::slerp_fast on lanes, any t: the same formula with the same coefficients
+/// (detail::slerp_fast_coeffs: Eberly's series, the shortest-path sign, then one Newton
+/// step toward unit length for float, two for double), with FMA. Terms 2..n multiply
+/// u_i by (x − 1)t² rounded once (one operation fewer than the scalar u_i(x − 1)·t²); the
+/// first term is rounded as the scalar code does, so that at t = 0 (and t = 1) it is
+/// exactly 0 (u_1 = v_1) and the weight exactly 1: the endpoints are a and ±b before the
+/// Newton step, as in slerp_fast.
+template <class T, class V>
+ORIENT_DETAIL_AVX2 inline v4<V> slerp_fast_lanes(const v4<V>& a, const v4<V>& b, V t) noexcept {
+  const detail::slerp_fast_table<T>& k = detail::slerp_fast_coeffs<T>;
+  const V d = dot_unfused(a, b);
+  const V m = sign_mask_if_negative(d);
+  const V one = splat(T(1));
+  const V xm1 = flip(d, m) - one;  // cos θ − 1 ∈ [−1, 0]
+  const V s = one - t, t2 = t * t, s2 = s * s;
+  const V xt = xm1 * t2, xs = xm1 * s2;
+  V at = one, as = one;
+  for (int i = detail::slerp_fast_terms; i >= 2; --i) {
+    const V cv = splat(k.v[i]) * xm1, cu = splat(k.u[i]);
+    at = fma(fms(cu, xt, cv), at, one);
+    as = fma(fms(cu, xs, cv), as, one);
+  }
+  const V cu = splat(k.u[1]) * xm1, cv = splat(k.v[1]) * xm1;
+  at = fma(fms(cu, t2, cv), at, one);
+  as = fma(fms(cu, s2, cv), as, one);
+  const V w0 = s * as, w1 = flip(t * at, m);
+  v4<V> r{fma(w0, a.x, w1 * b.x), fma(w0, a.y, w1 * b.y), fma(w0, a.z, w1 * b.z),
+          fma(w0, a.w, w1 * b.w)};
+  const int steps = std::is_same_v<T, float> ? 1 : 2;
+  for (int i = 0; i < steps; ++i) {
+    const V n2 = fma(r.x, r.x, fma(r.y, r.y, fma(r.z, r.z, r.w * r.w)));
+    const V f = fms(splat(T(-0.5)), n2, splat(T(-1.5)));  // 1.5 − |r|²/2
+    r = {r.x * f, r.y * f, r.z * f, r.w * f};
+  }
+  return r;
+}
+
+/// The lane function of each kernel (kernels: below, outside the AVX2 code).
+template <class K>
+struct lane_kernel;
+template <>
+struct lane_kernel<accurate_kernel> {
+  template <class T, class V>
+  ORIENT_DETAIL_AVX2 static v4<V> lanes(const v4<V>& a, const v4<V>& b, V t) noexcept {
+    return slerp_lanes<T>(a, b, t);
+  }
+};
+template <>
+struct lane_kernel<fast_kernel> {
+  template <class T, class V>
+  ORIENT_DETAIL_AVX2 static v4<V> lanes(const v4<V>& a, const v4<V>& b, V t) noexcept {
+    return slerp_fast_lanes<T>(a, b, t);
+  }
+};
 
 // ---- array-of-structs <-> lanes (no alignment assumed; byte offsets from the array) ----
 
@@ -545,8 +624,8 @@ ORIENT_DETAIL_AVX2 void rotate_aos_avx2(const quat<T>* q, const vec3<T>* in, vec
   std::memcpy(static_cast<void*>(out + i), vb, (n - i) * sizeof(vec3<T>));
 }
 
-/// Slerp of AoS pairs; t is one value (t_step = 0) or an array (t_step = 1).
-template <class T>
+/// Slerp (kernel K) of AoS pairs; t is one value (t_step = 0) or an array (t_step = 1).
+template <class K, class T>
 ORIENT_DETAIL_AVX2 void slerp_aos_avx2(const quat<T>* a, const quat<T>* b, const T* t,
                                        std::size_t t_step, quat<T>* out, std::size_t n) noexcept {
   using V = typename lanes_of<T>::type;
@@ -554,10 +633,10 @@ ORIENT_DETAIL_AVX2 void slerp_aos_avx2(const quat<T>* a, const quat<T>* b, const
   std::size_t i = 0;
   for (; i + L <= n; i += L) {
     const V tv = t_step ? load(t + i) : splat(*t);
-    if (all_unit_interval(tv)) {
-      store_aos(out + i, slerp_lanes<T>(load_aos(a + i), load_aos(b + i), tv));
+    if (!K::unit_t_only || all_unit_interval(tv)) {
+      store_aos(out + i, lane_kernel<K>::template lanes<T>(load_aos(a + i), load_aos(b + i), tv));
     } else {
-      for (std::size_t k = i; k < i + L; ++k) out[k] = slerp_one(a[k], b[k], t[k * t_step]);
+      for (std::size_t k = i; k < i + L; ++k) out[k] = K::one(a[k], b[k], t[k * t_step]);
     }
   }
   if (i == n) return;
@@ -568,16 +647,16 @@ ORIENT_DETAIL_AVX2 void slerp_aos_avx2(const quat<T>* a, const quat<T>* b, const
   std::memcpy(static_cast<void*>(bb), b + i, m * sizeof(quat<T>));
   for (std::size_t k = 0; k < m; ++k) tb[k] = t[(i + k) * t_step];
   const V tv = load(tb);
-  if (all_unit_interval(tv)) {
-    store_aos(ob, slerp_lanes<T>(load_aos(ab), load_aos(bb), tv));
+  if (!K::unit_t_only || all_unit_interval(tv)) {
+    store_aos(ob, lane_kernel<K>::template lanes<T>(load_aos(ab), load_aos(bb), tv));
   } else {
-    for (std::size_t k = 0; k < m; ++k) ob[k] = slerp_one(ab[k], bb[k], tb[k]);
+    for (std::size_t k = 0; k < m; ++k) ob[k] = K::one(ab[k], bb[k], tb[k]);
   }
   std::memcpy(static_cast<void*>(out + i), ob, m * sizeof(quat<T>));
 }
 
-/// Slerp of SoA pairs; t_step as above.
-template <class T>
+/// Slerp (kernel K) of SoA pairs; t_step as above.
+template <class K, class T>
 ORIENT_DETAIL_AVX2 void slerp_soa_avx2(const T* const a[4], const T* const b[4], const T* t,
                                        std::size_t t_step, T* const o[4], std::size_t n) noexcept {
   using V = typename lanes_of<T>::type;
@@ -585,16 +664,16 @@ ORIENT_DETAIL_AVX2 void slerp_soa_avx2(const T* const a[4], const T* const b[4],
   std::size_t i = 0;
   for (; i + L <= n; i += L) {
     const V tv = t_step ? load(t + i) : splat(*t);
-    if (all_unit_interval(tv)) {
-      const v4<V> r =
-          slerp_lanes<T>(v4<V>{load(a[0] + i), load(a[1] + i), load(a[2] + i), load(a[3] + i)},
-                         v4<V>{load(b[0] + i), load(b[1] + i), load(b[2] + i), load(b[3] + i)}, tv);
+    if (!K::unit_t_only || all_unit_interval(tv)) {
+      const v4<V> r = lane_kernel<K>::template lanes<T>(
+          v4<V>{load(a[0] + i), load(a[1] + i), load(a[2] + i), load(a[3] + i)},
+          v4<V>{load(b[0] + i), load(b[1] + i), load(b[2] + i), load(b[3] + i)}, tv);
       store(o[0] + i, r.x), store(o[1] + i, r.y), store(o[2] + i, r.z), store(o[3] + i, r.w);
     } else {
       for (std::size_t k = i; k < i + L; ++k) {
         const quat<T> r =
-            slerp_one(quat<T>::from_xyzw(a[0][k], a[1][k], a[2][k], a[3][k]),
-                      quat<T>::from_xyzw(b[0][k], b[1][k], b[2][k], b[3][k]), t[k * t_step]);
+            K::one(quat<T>::from_xyzw(a[0][k], a[1][k], a[2][k], a[3][k]),
+                   quat<T>::from_xyzw(b[0][k], b[1][k], b[2][k], b[3][k]), t[k * t_step]);
         o[0][k] = r.x, o[1][k] = r.y, o[2][k] = r.z, o[3][k] = r.w;
       }
     }
@@ -608,7 +687,7 @@ ORIENT_DETAIL_AVX2 void slerp_soa_avx2(const T* const a[4], const T* const b[4],
     bb[k] = quat<T>::from_xyzw(b[0][i + k], b[1][i + k], b[2][i + k], b[3][i + k]);
     tb[k] = t[(i + k) * t_step];
   }
-  slerp_aos_avx2(ab, bb, tb, 1, ob, L);
+  slerp_aos_avx2<K>(ab, bb, tb, 1, ob, L);
   for (std::size_t k = 0; k < m; ++k) {
     o[0][i + k] = ob[k].x, o[1][i + k] = ob[k].y, o[2][i + k] = ob[k].z, o[3][i + k] = ob[k].w;
   }
@@ -660,6 +739,23 @@ void rotate(const quat<T>* q, const vec3<T>* in, vec3<T>* out, std::size_t n,
   for (std::size_t i = 0; i < n; ++i) out[i] = q[i] * in[i];
 }
 
+namespace detail {
+namespace batch {
+/// Slerp (kernel K) of AoS pairs on the chosen path; t_step = 0: one t, 1: one per pair.
+template <class K, class T>
+void slerp_aos(const quat<T>* a, const quat<T>* b, const T* t, std::size_t t_step, quat<T>* out,
+               std::size_t n, batch_path path) noexcept {
+#if ORIENT_DETAIL_HAS_AVX2_PATH
+  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+    if (use_avx2<T>(path)) return slerp_aos_avx2<K>(a, b, t, t_step, out, n);
+  }
+#endif
+  (void)path;
+  for (std::size_t i = 0; i < n; ++i) out[i] = K::one(a[i], b[i], t[i * t_step]);
+}
+}  // namespace batch
+}  // namespace detail
+
 /// out[i] = slerp(a[i], b[i], t) for i < n (shortest arc, unit inputs).
 /// Worst rotation-angle error against a long-double reference (bench/accuracy.cpp, 10⁶
 /// pairs: random, nearly equal, nearly opposite; t in [0, 1]): AVX2 path float 3.6e-7 rad,
@@ -667,28 +763,36 @@ void rotate(const quat<T>* q, const vec3<T>* in, vec3<T>* out, std::size_t n,
 /// path is orient::slerp (float 2.0e-7, double 5.6e-16). Lanes with t outside [0, 1]
 /// use orient::slerp too.
 template <class T>
-void slerp(const quat<T>* a, const quat<T>* b, T t, quat<T>* out, std::size_t n,
-           batch_path path = batch_path::automatic) noexcept {
-#if ORIENT_DETAIL_HAS_AVX2_PATH
-  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-    if (detail::batch::use_avx2<T>(path)) return detail::batch::slerp_aos_avx2(a, b, &t, 0, out, n);
-  }
-#endif
-  (void)path;
-  for (std::size_t i = 0; i < n; ++i) out[i] = detail::batch::slerp_one(a[i], b[i], t);
+void slerp(const quat<T>* a, const quat<T>* b, detail::non_deduced_t<T> t, quat<T>* out,
+           std::size_t n, batch_path path = batch_path::automatic) noexcept {
+  detail::batch::slerp_aos<detail::batch::accurate_kernel>(a, b, &t, 0, out, n, path);
 }
 
 /// out[i] = slerp(a[i], b[i], t[i]) for i < n.
 template <class T>
 void slerp(const quat<T>* a, const quat<T>* b, const T* t, quat<T>* out, std::size_t n,
            batch_path path = batch_path::automatic) noexcept {
-#if ORIENT_DETAIL_HAS_AVX2_PATH
-  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-    if (detail::batch::use_avx2<T>(path)) return detail::batch::slerp_aos_avx2(a, b, t, 1, out, n);
-  }
-#endif
-  (void)path;
-  for (std::size_t i = 0; i < n; ++i) out[i] = detail::batch::slerp_one(a[i], b[i], t[i]);
+  detail::batch::slerp_aos<detail::batch::accurate_kernel>(a, b, t, 1, out, n, path);
+}
+
+/// out[i] = slerp_fast(a[i], b[i], t) for i < n: the fast slerp (no trigonometric call,
+/// no division, no sqrt) on many pairs. The scalar path is orient::slerp_fast itself, bit
+/// for bit; the AVX2 lanes evaluate the same formula with the same coefficients, with FMA
+/// (see detail::batch::slerp_fast_lanes). Worst rotation-angle error against a long-double
+/// reference: FAST_ERR; AVX2 lanes against orient::slerp_fast: FAST_VS_SCALAR.
+/// Unit inputs, t in [0, 1] (outside it the error grows fast, as for slerp_fast). t = 0
+/// and t = 1 give a and ±b to within an ulp; a == ±b gives a. NaN in, NaN out.
+template <class T>
+void slerp_fast(const quat<T>* a, const quat<T>* b, detail::non_deduced_t<T> t, quat<T>* out,
+                std::size_t n, batch_path path = batch_path::automatic) noexcept {
+  detail::batch::slerp_aos<detail::batch::fast_kernel>(a, b, &t, 0, out, n, path);
+}
+
+/// out[i] = slerp_fast(a[i], b[i], t[i]) for i < n.
+template <class T>
+void slerp_fast(const quat<T>* a, const quat<T>* b, const T* t, quat<T>* out, std::size_t n,
+                batch_path path = batch_path::automatic) noexcept {
+  detail::batch::slerp_aos<detail::batch::fast_kernel>(a, b, t, 1, out, n, path);
 }
 
 // ---- structure-of-arrays entry points. out must already have in's size; if it is
@@ -745,7 +849,7 @@ void rotate(const quat_soa<T>& q, const vec3_soa<T>& in, vec3_soa<T>& out,
 
 namespace detail {
 namespace batch {
-template <class T>
+template <class K, class T>
 void slerp_soa(const quat_soa<T>& a, const quat_soa<T>& b, const T* t, std::size_t t_step,
                quat_soa<T>& out, std::size_t n, batch_path path) noexcept {
 #if ORIENT_DETAIL_HAS_AVX2_PATH
@@ -754,33 +858,60 @@ void slerp_soa(const quat_soa<T>& a, const quat_soa<T>& b, const T* t, std::size
       const T* const pa[4] = {a.x.data(), a.y.data(), a.z.data(), a.w.data()};
       const T* const pb[4] = {b.x.data(), b.y.data(), b.z.data(), b.w.data()};
       T* const po[4] = {out.x.data(), out.y.data(), out.z.data(), out.w.data()};
-      return slerp_soa_avx2(pa, pb, t, t_step, po, n);
+      return slerp_soa_avx2<K>(pa, pb, t, t_step, po, n);
     }
   }
 #endif
   (void)path;
-  for (std::size_t i = 0; i < n; ++i) out.set(i, slerp_one(a.get(i), b.get(i), t[i * t_step]));
+  for (std::size_t i = 0; i < n; ++i) out.set(i, K::one(a.get(i), b.get(i), t[i * t_step]));
+}
+
+/// The common count of a, b, out (and t): the shortest (ORIENT_ASSERT fires if they differ).
+template <class T>
+std::size_t pair_count(const quat_soa<T>& a, const quat_soa<T>& b,
+                       const quat_soa<T>& out) noexcept {
+  const std::size_t n1 = common_size(a, b), n2 = common_size(a, out);
+  return n1 < n2 ? n1 : n2;
+}
+template <class T>
+std::size_t pair_count(const quat_soa<T>& a, const quat_soa<T>& b, const std::vector<T>& t,
+                       const quat_soa<T>& out) noexcept {
+  const std::size_t n = pair_count(a, b, out), n3 = common_size(a, t);
+  return n < n3 ? n : n3;
 }
 }  // namespace batch
 }  // namespace detail
 
 /// out[i] = slerp(a[i], b[i], t) for every pair (SoA). a and b must have the same size.
 template <class T>
-void slerp(const quat_soa<T>& a, const quat_soa<T>& b, T t, quat_soa<T>& out,
+void slerp(const quat_soa<T>& a, const quat_soa<T>& b, detail::non_deduced_t<T> t, quat_soa<T>& out,
            batch_path path = batch_path::automatic) noexcept {
-  const std::size_t n1 = detail::batch::common_size(a, b), n2 = detail::batch::common_size(a, out);
-  detail::batch::slerp_soa(a, b, &t, 0, out, n1 < n2 ? n1 : n2, path);
+  detail::batch::slerp_soa<detail::batch::accurate_kernel>(
+      a, b, &t, 0, out, detail::batch::pair_count(a, b, out), path);
 }
 
 /// out[i] = slerp(a[i], b[i], t[i]) for every pair (SoA); t must have a's size.
 template <class T>
 void slerp(const quat_soa<T>& a, const quat_soa<T>& b, const std::vector<T>& t, quat_soa<T>& out,
            batch_path path = batch_path::automatic) noexcept {
-  std::size_t n = detail::batch::common_size(a, b);
-  const std::size_t n2 = detail::batch::common_size(a, out), n3 = detail::batch::common_size(a, t);
-  n = n < n2 ? n : n2;
-  n = n < n3 ? n : n3;
-  detail::batch::slerp_soa(a, b, t.data(), 1, out, n, path);
+  detail::batch::slerp_soa<detail::batch::accurate_kernel>(
+      a, b, t.data(), 1, out, detail::batch::pair_count(a, b, t, out), path);
+}
+
+/// out[i] = slerp_fast(a[i], b[i], t) for every pair (SoA); as the pointer version.
+template <class T>
+void slerp_fast(const quat_soa<T>& a, const quat_soa<T>& b, detail::non_deduced_t<T> t,
+                quat_soa<T>& out, batch_path path = batch_path::automatic) noexcept {
+  detail::batch::slerp_soa<detail::batch::fast_kernel>(a, b, &t, 0, out,
+                                                       detail::batch::pair_count(a, b, out), path);
+}
+
+/// out[i] = slerp_fast(a[i], b[i], t[i]) for every pair (SoA); t must have a's size.
+template <class T>
+void slerp_fast(const quat_soa<T>& a, const quat_soa<T>& b, const std::vector<T>& t,
+                quat_soa<T>& out, batch_path path = batch_path::automatic) noexcept {
+  detail::batch::slerp_soa<detail::batch::fast_kernel>(
+      a, b, t.data(), 1, out, detail::batch::pair_count(a, b, t, out), path);
 }
 
 }  // namespace orient
