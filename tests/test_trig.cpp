@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <iostream>
 #include <limits>
 #include <orient/detail/trig.hpp>
+#include <type_traits>
 
 #include "support/approx.hpp"
 #include "support/random.hpp"
@@ -114,6 +117,53 @@ TYPED_TEST(Trig, SinCosWholeDomain) {
   EXPECT_EQ(zero.c, T(1));
   std::cout << "[measured] sincos worst error: " << static_cast<double>(worst)
             << " eps (absolute)\n";
+}
+
+// sqrt_nonneg: within 0.5 ε (float: computed in double and rounded once, so std::sqrt to
+// 1e-10 ulp; the bound allows 0.501) and 1 ε (double)
+// relative, over random bit patterns covering every exponent (subnormals included).
+template <class T>
+long double sqrt_bound() {
+  return std::is_same_v<T, float> ? 0.501L : 1.0L;
+}
+
+TYPED_TEST(Trig, SqrtNonnegWholeDomain) {
+  using T = TypeParam;
+  using L = long double;
+  L worst = 0;
+  const auto check = [&](T x) {
+    const L ref = std::sqrt(L(x));
+    const T got = orient::detail::sqrt_nonneg(x);
+    const L e = ref == 0 ? std::fabs(L(got))
+                         : std::fabs(L(got) - ref) / (ref * std::numeric_limits<T>::epsilon());
+    worst = std::fmax(worst, e);
+    return e;
+  };
+  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+    using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+    const U finite_end = sizeof(T) == 4 ? U(0x7f800000u) : U(0x7ff0000000000000u);
+    orient_test::rng<T> r(83);
+    for (int i = 0; i < 400000; ++i) {
+      const U bits = static_cast<U>(r.engine()()) % finite_end;  // every non-negative finite
+      T x;
+      std::memcpy(&x, &bits, sizeof x);
+      ASSERT_LE(check(x), sqrt_bound<T>()) << static_cast<double>(x);
+    }
+  }
+  // Every power of two and its neighbours, and the ends of the range.
+  for (T x = std::numeric_limits<T>::denorm_min(); x < std::numeric_limits<T>::infinity();
+       x *= T(2))
+    for (T y : {x, std::nextafter(x, T(0)), std::nextafter(x, T(1e30))})
+      ASSERT_LE(check(y), sqrt_bound<T>()) << static_cast<double>(y);
+  for (T x : {std::numeric_limits<T>::min(), std::numeric_limits<T>::max(), T(1), T(2), T(0.25)})
+    ASSERT_LE(check(x), sqrt_bound<T>()) << static_cast<double>(x);
+  EXPECT_EQ(orient::detail::sqrt_nonneg(T(0)), T(0));
+  EXPECT_TRUE(std::signbit(orient::detail::sqrt_nonneg(-T(0))));
+  EXPECT_EQ(orient::detail::sqrt_nonneg(std::numeric_limits<T>::infinity()),
+            std::numeric_limits<T>::infinity());
+  EXPECT_TRUE(std::isnan(orient::detail::sqrt_nonneg(std::numeric_limits<T>::quiet_NaN())));
+  std::cout << "[measured] sqrt_nonneg worst error: " << static_cast<double>(worst)
+            << " eps (relative)\n";
 }
 
 }  // namespace

@@ -283,7 +283,7 @@ ORIENT_DETAIL_ALWAYS_INLINE euler_solution<T> extrinsic_from_quat(const quat<T>&
   const T d = proper ? qk : qk - qi;
   const T p = a * a + b * b, r = c * c + d * d;
   // middle = 2 atan2(√r, √p) = atan2(2√(pr), p − r): one square root, accurate at 0 and π.
-  const T middle = detail::atan2(T(2) * std::sqrt(p * r), p - r);
+  const T middle = detail::atan2(T(2) * detail::sqrt_nonneg(p * r), p - r);
   const T tol = tolerance<T>::gimbal;
   const bool low = middle <= tol, high = middle >= pi_v<T> - tol;
   // a1 = arg((a + ib)(c − id)), a3 = arg((a + ib)(c + id)); at lock one of the half

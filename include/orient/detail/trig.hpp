@@ -16,6 +16,9 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 #include <type_traits>
 
 #if defined(__GNUC__) || defined(__clang__)
@@ -81,6 +84,17 @@ constexpr T eval_poly(const T (&c)[n], T u) noexcept {
 template <class T>
 constexpr bool has_trig_poly = std::is_same_v<T, float> || std::is_same_v<T, double>;
 
+/// The sign bit of x (float or double), read from its bits: std::signbit on a double keeps
+/// g++ 12 from vectorizing a loop ("no vectype"), an integer compare does not.
+template <class T>
+ORIENT_DETAIL_ALWAYS_INLINE bool sign_bit(T x) noexcept {
+  using U = std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t>;
+  static_assert(sizeof(U) == sizeof(T), "float and double only");
+  U b;
+  std::memcpy(&b, &x, sizeof b);
+  return b < 0;
+}
+
 /// atan2(y, x) in [−π, π] with the quadrant rules of std::atan2 (the sign of y picks ±π on
 /// the negative x axis, atan2(±0, +0) = ±0, atan2(±0, −0) = ±π). NaN in, NaN out.
 template <class T>
@@ -103,11 +117,52 @@ ORIENT_DETAIL_ALWAYS_INLINE T atan2(T y, T x) noexcept {
     const T pio4_lo =
         T(0.785398163397448309615660845819875721L - static_cast<long double>(pio4_hi));
     const T poly = r * eval_poly(P::atan_c, r * r);
-    T a = big ? pio4_hi + (poly + pio4_lo) : poly;                    // [0, π/4]
-    a = swap ? (T(2) * pio4_hi - a) + T(2) * pio4_lo : a;             // [0, π/2]
-    a = std::signbit(x) ? (T(4) * pio4_hi - a) + T(4) * pio4_lo : a;  // [0, π]
+    T a = big ? pio4_hi + (poly + pio4_lo) : poly;                // [0, π/4]
+    a = swap ? (T(2) * pio4_hi - a) + T(2) * pio4_lo : a;         // [0, π/2]
+    a = sign_bit(x) ? (T(4) * pio4_hi - a) + T(4) * pio4_lo : a;  // [0, π]
     return std::copysign(a, y);
   }
+}
+
+/// √x for x ≥ 0 with no library call, so a loop around it can vectorize: std::sqrt keeps a
+/// call to sqrt for errno (unless -fno-math-errno, which a header cannot assume), and g++
+/// vectorizes no loop with a call in it. Newton's iteration for 1/√x in double from the
+/// usual bit-pattern guess (relative error ≤ 3.5%; 3 steps for float, 4 and a last
+/// correction of √x for double), with subnormal x scaled by 2^200 first. float is computed
+/// in double and rounded once, so it is std::sqrt's result except when √x lies within 1e-10
+/// of a float's ulp from a rounding midpoint; double is within 1 ε (tests/test_trig.cpp).
+/// √±0 = ±0, √+∞ = +∞, NaN gives NaN; negative x gives garbage, not an error.
+/// With -fno-math-errno (or -ffast-math) it is std::sqrt.
+template <class T>
+ORIENT_DETAIL_ALWAYS_INLINE T sqrt_nonneg(T x) noexcept {
+#if defined(__NO_MATH_ERRNO__)
+  return std::sqrt(x);
+#else
+  if constexpr (!has_trig_poly<T>) {
+    return std::sqrt(x);
+  } else {
+    constexpr bool is_float = std::is_same_v<T, float>;
+    const double xd = x;
+    const bool tiny = xd < 0x1p-1000;  // subnormal in double: the guess would be wrong
+    const bool huge = xd > std::numeric_limits<double>::max();
+    // Selects whose arms are constants or values computed anyway: g++ if-converts no
+    // floating-point operation that only one side of a condition performs (-ftrapping-math).
+    double xs = xd * (tiny ? 0x1p200 : 1.0);
+    xs = huge ? 1.0 : xs;
+    std::uint64_t bits;
+    std::memcpy(&bits, &xs, sizeof bits);
+    bits = std::uint64_t{0x5fe6eb50c7b537a9} - (bits >> 1);
+    double y;
+    std::memcpy(&y, &bits, sizeof y);
+    const double h = 0.5 * xs;
+    for (int i = 0; i < (is_float ? 3 : 4); ++i) y = y * (1.5 - h * y * y);
+    double s = xs * y;
+    if constexpr (!is_float) s = s + (0.5 * y) * (xs - s * s);
+    s = s * (tiny ? 0x1p-100 : 1.0);
+    s = s * (huge ? std::numeric_limits<double>::infinity() : 1.0);
+    return static_cast<T>(s);
+  }
+#endif
 }
 
 template <class T>
