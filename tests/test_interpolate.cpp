@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -30,9 +31,9 @@ struct tol {
                                                                      : 4e-18L;
   /// |‖result‖ − 1| for slerp and nlerp.
   static constexpr long double unit = 16 * std::numeric_limits<T>::epsilon();
-  /// slerp_fast: the polynomial's error (2.4e-7 rad) plus rounding; measured 5.1e-7 (float,
-  /// 1,000,002 pairs), 2.4e-7 (double). The float bound is issue 5's: below 1e-6.
-  static constexpr long double fast = sizeof(T) == sizeof(float) ? 9e-7L : 2.5e-7L;
+  /// slerp_fast: measured 3.5e-7 (float, 1,000,002 pairs; mostly float rounding) and
+  /// 1.7e-10 (double, 300,000 pairs: the polynomials' own error). Issue 5 asks < 1e-6 (float).
+  static constexpr long double fast = sizeof(T) == sizeof(float) ? 5e-7L : 2.5e-10L;
   /// Two routes to the same rotation through log/exp/pow or sin/cos of T: a few ulps of π.
   static constexpr long double route = 64 * std::numeric_limits<T>::epsilon();
 };
@@ -48,6 +49,14 @@ bool all_nan(const quat<T>& q) {
 template <class T>
 bool all_finite(const quat<T>& q) {
   return std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w);
+}
+/// q, −q and both nudged by an ulp in w (dot = ±1 ± an ulp or so): the corners of slerp.
+template <class T>
+std::array<quat<T>, 6> same_rotation_corners(const quat<T>& q) {
+  quat<T> up = q, down = q;
+  up.w = std::nextafter(q.w, T(2));
+  down.w = std::nextafter(q.w, T(-2));
+  return {q, -q, up, down, -up, -down};
 }
 /// q1 with the sign slerp uses: negated when dot(q0, q1) < 0.
 template <class T>
@@ -172,10 +181,7 @@ TYPED_TEST(Interpolate, SlerpCornersAreNeverNaN) {
   const T ts[] = {T(0), T(1e-7), T(0.25), T(0.5), T(1) - T(1e-7), T(1), T(-1), T(2.5)};
   for (int i = 0; i < 500; ++i) {
     const quat<T> q = r.unit_quat();
-    quat<T> nudged_up = q, nudged_down = q;  // dot = 1 ± an ulp or so
-    nudged_up.w = std::nextafter(q.w, T(2));
-    nudged_down.w = std::nextafter(q.w, T(-2));
-    for (const quat<T>& q1 : {q, -q, nudged_up, nudged_down, -nudged_up, -nudged_down}) {
+    for (const quat<T>& q1 : same_rotation_corners(q)) {
       for (const T t : ts) {
         const quat<T> s = orient::slerp(q, q1, t);
         ASSERT_TRUE(all_finite(s));
@@ -352,6 +358,108 @@ TYPED_TEST(Interpolate, SlerpFastEndpointsSignAndCorners) {
     for (const T t : {T(0), T(0.5), T(1)}) {
       ASSERT_TRUE(orient_test::near(orient::slerp_fast(p.a, p.a, t), p.a, e));
       ASSERT_TRUE(orient_test::near(orient::slerp_fast(p.a, -p.a, t), p.a, e));
+    }
+  }
+}
+
+/// The three polynomials of slerp_fast against their functions in long double, over their
+/// whole intervals, with the coefficients as stored in T (detail::slerp_fast_table documents
+/// these relative errors).
+TYPED_TEST(Interpolate, SlerpFastPolynomialsMeetTheirBounds) {
+  using T = TypeParam;
+  using L = long double;
+  using K = orient::detail::slerp_fast_table<T>;
+  const K& k = orient::detail::slerp_fast_coeffs<T>;
+  const bool low = sizeof(T) == sizeof(float);
+  L cg[10], cs[10], cr[10];
+  for (int i = 0; i < 10; ++i) cg[i] = cs[i] = cr[i] = 0;
+  for (int i = 0; i < K::ng; ++i) cg[i] = k.g[i];
+  for (int i = 0; i < K::ns; ++i) cs[i] = k.s[i];
+  for (int i = 0; i < K::nr; ++i) cr[i] = k.r[i];
+  auto horner = [](const L* c, int n, L x) {
+    L p = 0;
+    for (int i = n - 1; i >= 0; --i) p = p * x + c[i];
+    return p;
+  };
+  const L quarter_pi2 = 2.4674011002723396547L;  // (π/2)²
+  L eg = 0, es = 0, er = 0;
+  const int n = 20000;
+  for (int i = 0; i <= n; ++i) {
+    const L y = L(i) / n, v = quarter_pi2 * L(i) / n;
+    const L acos_y = std::acos(L(1) - y), x = std::sqrt(v);
+    const L g = i == 0 ? L(2) : acos_y * acos_y / y;
+    const L s = i == 0 ? L(1) : std::sin(x) / x;
+    eg = std::fmax(eg, std::fabs(horner(cg, K::ng, y) / g - 1));
+    es = std::fmax(es, std::fabs(horner(cs, K::ns, v) / s - 1));
+    er = std::fmax(er, std::fabs(horner(cr, K::nr, v) * s - 1));
+    // Estrin's form is the same polynomial (to rounding).
+    const T yt = static_cast<T>(y);
+    ASSERT_LE(
+        std::fabs(static_cast<L>(orient::detail::estrin<K::ng>(k.g, yt)) - horner(cg, K::ng, yt)),
+        8 * std::numeric_limits<T>::epsilon());
+  }
+  EXPECT_LE(eg, low ? 4.0e-7L : 1.1e-9L);
+  EXPECT_LE(es, low ? 4.0e-8L : 8.0e-14L);
+  EXPECT_LE(er, low ? 1.1e-4L : 2.9e-9L);
+  EXPECT_GT(eg * es * er, 0.0L);  // not exact: the check can fail
+}
+
+TYPED_TEST(Interpolate, SlerpFastSignRuleAndOrthogonalPairs) {
+  using T = TypeParam;
+  // Exact to rounding at the ends; in between, long double carries the double polynomials.
+  const long double e = orient_test::ulps(T(4));
+  const long double e_mid = std::fmax(e, sizeof(T) > sizeof(double) ? tol<T>::fast : 0.0L);
+  const quat<T> id = quat<T>::identity();
+  const quat<T> x_half = quat<T>::from_xyzw(T(1), T(0), T(0), T(0));  // dot(id, x_half) = +0
+  const T h = std::sqrt(T(0.5));
+  // dot == 0 keeps q1: the midpoint is the quarter turn towards +x, or towards −x.
+  EXPECT_TRUE(orient_test::near(orient::slerp_fast(id, x_half, T(0.5)),
+                                quat<T>::from_xyzw(h, T(0), T(0), h), e_mid));
+  EXPECT_TRUE(orient_test::near(orient::slerp_fast(id, -x_half, T(0.5)),
+                                quat<T>::from_xyzw(-h, T(0), T(0), h), e_mid));
+  EXPECT_TRUE(orient_test::near(orient::slerp_fast(id, x_half, T(1)), x_half, e));
+  // dot < 0 by a little: negated.
+  const quat<T> c = orient::normalize(quat<T>::from_xyzw(T(1), T(0), T(0), T(-1e-3)));
+  EXPECT_TRUE(orient_test::near(orient::slerp_fast(id, c, T(1)), -c, e));
+  // The path of slerp: the quarter points of a half turn about y (θ = π/2 on S³, the
+  // widest the polynomials see) and of a small turn.
+  for (const T angle : {T(3.1415), T(1e-3), T(1e-6)}) {  // below π in every type
+    const orient::vec3<T> ay{T(0), T(1), T(0)};
+    const quat<T> b = orient::angle_axis(angle, ay);
+    for (const T t : {T(0.25), T(0.5), T(0.75)}) {
+      EXPECT_LE(orient_test::rotation_angle_error(orient::slerp_fast(id, b, t),
+                                                  orient::angle_axis(t * angle, ay)),
+                tol<T>::fast)
+          << angle << " " << t;
+    }
+  }
+}
+
+TYPED_TEST(Interpolate, SlerpFastCornersAndExtrapolation) {
+  using T = TypeParam;
+  orient_test::rng<T> r(516);
+  const T ts[] = {T(0), T(1e-7), T(0.5), T(1) - T(1e-7), T(1)};
+  for (int i = 0; i < 500; ++i) {
+    const quat<T> q = r.unit_quat();
+    for (const quat<T>& q1 : same_rotation_corners(q)) {
+      for (const T t : ts) {
+        const quat<T> s = orient::slerp_fast(q, q1, t);
+        ASSERT_TRUE(all_finite(s));
+        ASSERT_LE(orient_test::norm_error(s), tol<T>::unit);
+        ASSERT_TRUE(orient_test::same_rotation(s, q, 4 * tol<T>::slerp + tol<T>::fast));
+      }
+    }
+    // Outside [0, 1]: finite and on the great circle through q0 and q1' (the component
+    // off the plane of q0 and q1' is rounding), though not at slerp's parameter.
+    const auto p = orient_test::make_pair(r, pair_kind::random);
+    const quat<T> b = shortest(p.a, p.b);
+    for (const T t : {T(-0.5), T(1.5)}) {
+      const quat<T> s = orient::slerp_fast(p.a, p.b, t);
+      ASSERT_TRUE(all_finite(s));
+      // s − (s·a)a − (s·b⊥)b⊥ with b⊥ the unit part of b perpendicular to a
+      const quat<T> bp = orient::normalize(b - p.a * orient::dot(p.a, b));
+      const quat<T> off = s - p.a * orient::dot(s, p.a) - bp * orient::dot(s, bp);
+      ASSERT_LE(static_cast<long double>(orient::norm(off)), 64 * tol<T>::unit) << t;
     }
   }
 }

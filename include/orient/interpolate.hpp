@@ -252,21 +252,91 @@ quat<T> nlerp(const quat<T>& q0, const quat<T>& q1, detail::non_deduced_t<T> t) 
 namespace detail {
 /// Eberly's series sin(tθ)/sin θ = t·(1 + b_1(1 + b_2(1 + ... (1 + b_n)))) with x = cos θ,
 /// b_i = (u_i t² − v_i)(x − 1), u_i = 1/(i(2i + 1)), v_i = i/(2i + 1) (D. Eberly, "A fast
-/// and accurate algorithm for computing SLERP", 2011), cut after n terms, the last one
-/// scaled by 1 + μ to stand for the tail. n = 13, μ = 0.905276914272492 (fitted here by
-/// minimizing the worst angle error over t ∈ [0, 1], θ ∈ [0, π/2] in long double): truncation
-/// error 2.4e-7 rad of rotation (n = 12 gives 5.3e-7, n = 8 1.4e-5).
+/// and accurate algorithm for computing SLERP", 2011), cut after n = 13 terms, the last one
+/// scaled by 1 + μ, μ = 0.905276914272492: truncation error 2.4e-7 rad. It was
+/// slerp_fast's earlier formula (one dependent chain of 13 multiply-adds per weight);
+/// slerp_fast_table keeps its coefficients u, v for batch.hpp's lane kernel.
 inline constexpr int slerp_fast_terms = 13;
 inline constexpr long double slerp_fast_mu = 0.905276914272492L;
+
+/// c[0] + c[1]x + ... + c[N−1]x^(N−1) in Estrin's form: the powers x², x⁴, x⁸ and the pairs
+/// c[2i] + c[2i+1]x are independent, so the dependency chain is about log2(N) multiply-adds
+/// long instead of N (Horner).
+template <int N, class T>
+ORIENT_DETAIL_ALWAYS_INLINE constexpr T estrin(const T* c, T x) noexcept {
+  static_assert(N >= 4 && N <= 10, "estrin: 4 to 10 coefficients");
+  const T x2 = x * x;
+  const T p01 = c[0] + c[1] * x, p23 = c[2] + c[3] * x;
+  const T lo = p01 + x2 * p23;
+  if constexpr (N == 4) {
+    return lo;
+  } else {
+    const T x4 = x2 * x2;
+    if constexpr (N == 5) {
+      return lo + x4 * c[4];
+    } else if constexpr (N == 6) {
+      return lo + x4 * (c[4] + c[5] * x);
+    } else if constexpr (N == 7) {
+      return lo + x4 * ((c[4] + c[5] * x) + x2 * c[6]);
+    } else {
+      const T hi = (c[4] + c[5] * x) + x2 * (c[6] + c[7] * x);
+      const T p = lo + x4 * hi;
+      if constexpr (N == 8) return p;
+      if constexpr (N == 9) return p + (x4 * x4) * c[8];
+      if constexpr (N == 10) return p + (x4 * x4) * (c[8] + c[9] * x);
+    }
+  }
+}
+
+/// The coefficients of slerp_fast, per type: three polynomials fitted at Chebyshev nodes
+/// (relative errors measured over their whole interval):
+/// - g: θ² = y·g(y) with y = 1 − cos θ ∈ [0, 1], that is g(y) = acos(1 − y)²/y: degree 6
+///   for float (3.4e-7), 9 otherwise (1.0e-9). An error in θ hardly moves the result (see
+///   slerp_weights), and none of its rounding is amplified near y = 0.
+/// - s: sin(x)/x as a polynomial in v = x² ∈ [0, (π/2)²]: degree 4 (6.7e-9) / 6 (7.8e-14).
+///   sin(sθ)/θ = s·s(s²θ²): these two weights set the point on the arc.
+/// - r: θ/sin θ as a polynomial in u = θ² ∈ [0, (π/2)²]: degree 3 (1.1e-4) / 7 (2.8e-9). It
+///   is only the first guess of the common scale, which one Newton step then makes exact
+///   (the error squares: < 2e-8 / 1e-17).
+/// Arrays of the largest size; ng, ns, nr say how many coefficients are used. u and v are
+/// Eberly's series above (u[1..n], v[1..n]).
 template <class T>
 struct slerp_fast_table {
+  static constexpr bool low = std::is_same_v<T, float>;
+  static constexpr int ng = low ? 7 : 10, ns = low ? 5 : 7, nr = low ? 4 : 8;
+  T g[10], s[7], r[8];
   T u[slerp_fast_terms + 1], v[slerp_fast_terms + 1];
-  constexpr slerp_fast_table() noexcept : u(), v() {
+  constexpr slerp_fast_table() noexcept : g(), s(), r(), u(), v() {
     for (int i = 1; i <= slerp_fast_terms; ++i) {
       const long double m = i == slerp_fast_terms ? 1.0L + slerp_fast_mu : 1.0L;
       u[i] = static_cast<T>(m / (i * (2.0L * i + 1.0L)));
       v[i] = static_cast<T>(m * i / (2.0L * i + 1.0L));
     }
+    constexpr long double g_f[7] = {2.000000467348327081243e+00L, 3.332877356101396205783e-01L,
+                                    8.960194344185228094882e-02L, 2.448333232831942671605e-02L,
+                                    2.095220314855835470490e-02L, -9.911566464012382710356e-03L,
+                                    8.986154535520953144579e-03L};
+    constexpr long double s_f[5] = {9.999999956988090198486e-01L, -1.666665794784601202668e-01L,
+                                    8.333050170671783080724e-03L, -1.980901740867855454013e-04L,
+                                    2.605107635335784252386e-06L};
+    constexpr long double r_f[4] = {9.998939751073016726584e-01L, 1.680309529700889192134e-01L,
+                                    1.679650047906018690388e-02L, 3.588335212960176772005e-03L};
+    constexpr long double g_d[10] = {1.999999998586106741559e+00L,  3.333336154740791140358e-01L,
+                                     8.887968448478317638902e-02L,  2.868672192189366531761e-02L,
+                                     9.434337137363346673037e-03L,  6.419886281070830145536e-03L,
+                                     -3.905928315170559272929e-03L, 7.441892416069784132761e-03L,
+                                     -4.545419194925415240335e-03L, 1.656308893660707326532e-03L};
+    constexpr long double s_d[7] = {9.999999999999496512232e-01L, -1.666666666646667262425e-01L,
+                                    8.333333320358392076995e-03L, -1.984126668313761642824e-04L,
+                                    2.755695291336851377846e-06L, -2.503026820631347567754e-08L,
+                                    1.541121997280157838924e-10L};
+    constexpr long double r_d[8] = {9.999999971757937400861e-01L,  1.666668128902969810601e-01L,
+                                    1.944321231831373399548e-02L,  2.054182640836653628726e-03L,
+                                    2.039466445587108436823e-04L,  2.628962750267082286932e-05L,
+                                    -5.079220600242629803841e-10L, 6.648437942480914355695e-07L};
+    for (int i = 0; i < ng; ++i) g[i] = static_cast<T>(low ? g_f[i] : g_d[i]);
+    for (int i = 0; i < ns; ++i) s[i] = static_cast<T>(low ? s_f[i] : s_d[i]);
+    for (int i = 0; i < nr; ++i) r[i] = static_cast<T>(low ? r_f[i] : r_d[i]);
   }
 };
 template <class T>
@@ -274,37 +344,43 @@ inline constexpr slerp_fast_table<T> slerp_fast_coeffs{};
 
 }  // namespace detail
 
-/// Slerp with no trigonometric call, no sqrt and no jump (so a loop of it vectorizes):
-/// Eberly's polynomial in cos θ (detail::slerp_fast_table), shortest path as slerp (q1
-/// negated when dot < 0, strictly), then a Newton step 1.5 − |r|²/2 (two for double and
-/// long double) to bring the result to unit length. Unit inputs, t ∈ [0, 1]. Measured
-/// worst error over 1,000,002 pairs (random, nearly equal, nearly opposite): 4.4e-7 rad
-/// (float; 5.1e-7 on the test suite's pairs) and 2.4e-7 rad (double: the polynomial's own
-/// error; use slerp for double precision); docs/interpolation.md. t = 0 and t = 1 give q0
-/// and ±q1 to within an ulp. q0 == ±q1 give q0. t outside [0, 1] still lands on the great
-/// circle through q0 and q1, but the error grows fast (use slerp). NaN in, NaN out.
+/// Slerp with no trigonometric call, no sqrt, no division and no jump (so a loop of it
+/// vectorizes), and short dependency chains (so the core overlaps consecutive calls).
+/// With y = 1 − |dot(q0, q1)| (shortest path as slerp: q1 negated when dot < 0, strictly):
+/// θ² = y·g(y), a = s·S(s²θ²) and b = t·S(t²θ²) (s = 1 − t, S(x²) = sin x/x), so that
+/// a q0 + b q1' = (sin θ/θ)·slerp; the common scale comes from r(θ²) ≈ θ/sin θ and one
+/// Newton step on the scalar |a q0 + b q1'|² = a² + b² + 2ab·cos θ (polynomials:
+/// detail::slerp_fast_table). Unit inputs, t ∈ [0, 1]; the result is then unit to a few
+/// ulps. Measured worst error over 1,000,002 pairs (random, nearly equal, nearly opposite;
+/// docs/interpolation.md): float 3.7e-7 rad, double 1.7e-10 rad (the polynomials' error).
+/// t = 0 and t = 1 give q0 and ±q1 to within an ulp. q0 == ±q1 give q0. t outside [0, 1]
+/// still lands on the great circle through q0 and q1, but the error grows fast (use
+/// slerp). NaN in, NaN out.
 template <class T>
-quat<T> slerp_fast(const quat<T>& q0, const quat<T>& q1, detail::non_deduced_t<T> t) noexcept {
-  const detail::slerp_fast_table<T>& k = detail::slerp_fast_coeffs<T>;
+ORIENT_DETAIL_ALWAYS_INLINE quat<T> slerp_fast(const quat<T>& q0, const quat<T>& q1,
+                                               detail::non_deduced_t<T> t) noexcept {
+  using K = detail::slerp_fast_table<T>;
+  const K& k = detail::slerp_fast_coeffs<T>;
   const T d = dot(q0, q1);
   const T sign = std::copysign(T(1), d + T(0));  // as in slerp: dot == 0 keeps q1
-  const T xm1 = d * sign - T(1);                 // cos θ − 1 ∈ [−1, 0]
-  const T s = T(1) - t, t2 = t * t, s2 = s * s;
-  T at = T(1), as = T(1);  // Eberly's nested form, both weights side by side
-  for (int i = detail::slerp_fast_terms; i >= 1; --i) {
-    const T cu = k.u[i] * xm1, cv = k.v[i] * xm1;
-    at = T(1) + (cu * t2 - cv) * at;
-    as = T(1) + (cu * s2 - cv) * as;
+  const T c = d * sign;                          // cos θ ∈ [0, 1 + a few ulps]
+  const T y = T(1) - c;
+  const T u = y * detail::estrin<K::ng>(k.g, y);  // θ²
+  const T s = T(1) - t;
+  const T a = s * detail::estrin<K::ns>(k.s, (s * s) * u);  // sin(sθ)/θ
+  const T b = t * detail::estrin<K::ns>(k.s, (t * t) * u);  // sin(tθ)/θ
+  const T r = detail::estrin<K::nr>(k.r, u);                // ≈ θ/sin θ
+  // |a q0 + b q1'|² r² ≈ 1; one Newton step for its inverse square root: 1.5 − e/2.
+  const T e = (a * a + b * (b + T(2) * a * c)) * (r * r);
+  T f = r * (T(1.5) - T(0.5) * e);
+  if constexpr (!std::is_same_v<T, float> && !std::is_same_v<T, double>) {
+    // Wider types use the double coefficients: once more, so that the scale is exact to
+    // their rounding too (the error 1e-17 of one step is 100 long-double ulps).
+    f = f * (T(1.5) - T(0.5) * (e * (T(1.5) - T(0.5) * e) * (T(1.5) - T(0.5) * e)));
   }
-  const T w0 = s * as, w1 = t * at * sign;
-  const quat<T> r = quat<T>::from_xyzw(w0 * q0.x + w1 * q1.x, w0 * q0.y + w1 * q1.y,
-                                       w0 * q0.z + w1 * q1.z, w0 * q0.w + w1 * q1.w);
-  const quat<T> r1 = r * (T(1.5) - T(0.5) * norm_sq(r));  // |r|² = 1 + ε -> 1 + O(ε²)
-  if constexpr (std::is_same_v<T, float>) {
-    return r1;
-  } else {
-    return r1 * (T(1.5) - T(0.5) * norm_sq(r1));  // ε² ≈ 1e-13 is not a double's unit
-  }
+  const T w0 = a * f, w1 = b * f * sign;
+  return quat<T>::from_xyzw(w0 * q0.x + w1 * q1.x, w0 * q0.y + w1 * q1.y, w0 * q0.z + w1 * q1.z,
+                            w0 * q0.w + w1 * q1.w);
 }
 
 namespace detail {
