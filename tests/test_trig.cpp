@@ -119,12 +119,23 @@ TYPED_TEST(Trig, SinCosWholeDomain) {
             << " eps (absolute)\n";
 }
 
-// sqrt_nonneg: within 0.5 ε (float: computed in double and rounded once, so std::sqrt to
-// 1e-10 ulp; the bound allows 0.501) and 1 ε (double)
-// relative, over random bit patterns covering every exponent (subnormals included).
+// sqrt_call_free (sqrt_nonneg on g++ with AVX-512): within 0.5 ε (float: computed in double and
+// rounded once, so std::sqrt to 1e-10 ulp; the bound allows 0.501) and 1 ε (double) relative, over
+// random bit patterns covering every exponent (subnormals included).
 template <class T>
 long double sqrt_bound() {
   return std::is_same_v<T, float> ? 0.501L : 1.0L;
+}
+
+// sqrt_call_free for float and double (whether or not this build's sqrt_nonneg uses it),
+// std::sqrt for long double.
+template <class T>
+T sqrt_under_test(T x) {
+  if constexpr (orient::detail::has_trig_poly<T>) {
+    return orient::detail::sqrt_call_free(x);
+  } else {
+    return orient::detail::sqrt_nonneg(x);
+  }
 }
 
 TYPED_TEST(Trig, SqrtNonnegWholeDomain) {
@@ -133,7 +144,8 @@ TYPED_TEST(Trig, SqrtNonnegWholeDomain) {
   L worst = 0;
   const auto check = [&](T x) {
     const L ref = std::sqrt(L(x));
-    const T got = orient::detail::sqrt_nonneg(x);
+    const T got = sqrt_under_test(x);
+    EXPECT_EQ(orient::detail::sqrt_nonneg(x), ORIENT_DETAIL_CALL_FREE_SQRT ? got : std::sqrt(x));
     const L e = ref == 0 ? std::fabs(L(got))
                          : std::fabs(L(got) - ref) / (ref * std::numeric_limits<T>::epsilon());
     worst = std::fmax(worst, e);
@@ -157,12 +169,12 @@ TYPED_TEST(Trig, SqrtNonnegWholeDomain) {
       ASSERT_LE(check(y), sqrt_bound<T>()) << static_cast<double>(y);
   for (T x : {std::numeric_limits<T>::min(), std::numeric_limits<T>::max(), T(1), T(2), T(0.25)})
     ASSERT_LE(check(x), sqrt_bound<T>()) << static_cast<double>(x);
-  EXPECT_EQ(orient::detail::sqrt_nonneg(T(0)), T(0));
-  EXPECT_TRUE(std::signbit(orient::detail::sqrt_nonneg(-T(0))));
-  EXPECT_EQ(orient::detail::sqrt_nonneg(std::numeric_limits<T>::infinity()),
+  EXPECT_EQ(sqrt_under_test(T(0)), T(0));
+  EXPECT_TRUE(std::signbit(sqrt_under_test(-T(0))));
+  EXPECT_EQ(sqrt_under_test(std::numeric_limits<T>::infinity()),
             std::numeric_limits<T>::infinity());
-  EXPECT_TRUE(std::isnan(orient::detail::sqrt_nonneg(std::numeric_limits<T>::quiet_NaN())));
-  std::cout << "[measured] sqrt_nonneg worst error: " << static_cast<double>(worst)
+  EXPECT_TRUE(std::isnan(sqrt_under_test(std::numeric_limits<T>::quiet_NaN())));
+  std::cout << "[measured] sqrt_call_free worst error: " << static_cast<double>(worst)
             << " eps (relative)\n";
 }
 

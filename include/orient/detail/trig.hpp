@@ -27,6 +27,12 @@
 #define ORIENT_DETAIL_ALWAYS_INLINE inline
 #endif
 
+#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__) && !defined(__NO_MATH_ERRNO__)
+#define ORIENT_DETAIL_CALL_FREE_SQRT 1
+#else
+#define ORIENT_DETAIL_CALL_FREE_SQRT 0
+#endif
+
 namespace orient {
 namespace detail {
 
@@ -130,39 +136,45 @@ ORIENT_DETAIL_ALWAYS_INLINE T atan2(T y, T x) noexcept {
 /// usual bit-pattern guess (relative error ≤ 3.5%; 3 steps for float, 4 and a last
 /// correction of √x for double), with subnormal x scaled by 2^200 first. float is computed
 /// in double and rounded once, so it is std::sqrt's result except when √x lies within 1e-10
-/// of a float's ulp from a rounding midpoint; double is within 1 ε (tests/test_trig.cpp).
-/// √±0 = ±0, √+∞ = +∞, NaN gives NaN; negative x gives garbage, not an error.
-/// With -fno-math-errno (or -ffast-math) it is std::sqrt.
+/// of a float's ulp from a rounding midpoint; double is within 1 ε (measured 0.75 ε;
+/// tests/test_trig.cpp). √±0 = ±0, √+∞ = +∞, NaN gives NaN; negative x gives garbage.
+template <class T>
+ORIENT_DETAIL_ALWAYS_INLINE T sqrt_call_free(T x) noexcept {
+  static_assert(has_trig_poly<T>, "float and double only");
+  constexpr bool is_float = std::is_same_v<T, float>;
+  const double xd = x;
+  const bool tiny = xd < 0x1p-1000;  // subnormal in double: the guess would be wrong
+  const bool huge = xd > std::numeric_limits<double>::max();
+  // Selects whose arms are constants or values computed anyway: g++ if-converts no
+  // floating-point operation that only one side of a condition performs (-ftrapping-math).
+  double xs = xd * (tiny ? 0x1p200 : 1.0);
+  xs = huge ? 1.0 : xs;
+  std::uint64_t bits;
+  std::memcpy(&bits, &xs, sizeof bits);
+  bits = std::uint64_t{0x5fe6eb50c7b537a9} - (bits >> 1);
+  double y;
+  std::memcpy(&y, &bits, sizeof y);
+  const double h = 0.5 * xs;
+  for (int i = 0; i < (is_float ? 3 : 4); ++i) y = y * (1.5 - h * y * y);
+  double s = xs * y;
+  if constexpr (!is_float) s = s + (0.5 * y) * (xs - s * s);
+  s = s * (tiny ? 0x1p-100 : 1.0);
+  s = s * (huge ? std::numeric_limits<double>::infinity() : 1.0);
+  return static_cast<T>(s);
+}
+
+/// √x for x ≥ 0 (or NaN): sqrt_call_free where that lets the caller's loop vectorize, which
+/// is g++ targeting AVX-512 (ORIENT_DETAIL_CALL_FREE_SQRT); g++ 12 -O3 -march=x86-64-v3
+/// still finds "control flow" in such a loop, and in scalar code the iteration is slower
+/// than the sqrt instruction (to_rpy at g++ -O2: 1.1 -> 1.6 of GLM's time in double).
+/// Elsewhere, with -fno-math-errno, and for long double: std::sqrt.
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE T sqrt_nonneg(T x) noexcept {
-#if defined(__NO_MATH_ERRNO__)
-  return std::sqrt(x);
-#else
-  if constexpr (!has_trig_poly<T>) {
-    return std::sqrt(x);
+  if constexpr (has_trig_poly<T> && ORIENT_DETAIL_CALL_FREE_SQRT) {
+    return sqrt_call_free(x);
   } else {
-    constexpr bool is_float = std::is_same_v<T, float>;
-    const double xd = x;
-    const bool tiny = xd < 0x1p-1000;  // subnormal in double: the guess would be wrong
-    const bool huge = xd > std::numeric_limits<double>::max();
-    // Selects whose arms are constants or values computed anyway: g++ if-converts no
-    // floating-point operation that only one side of a condition performs (-ftrapping-math).
-    double xs = xd * (tiny ? 0x1p200 : 1.0);
-    xs = huge ? 1.0 : xs;
-    std::uint64_t bits;
-    std::memcpy(&bits, &xs, sizeof bits);
-    bits = std::uint64_t{0x5fe6eb50c7b537a9} - (bits >> 1);
-    double y;
-    std::memcpy(&y, &bits, sizeof y);
-    const double h = 0.5 * xs;
-    for (int i = 0; i < (is_float ? 3 : 4); ++i) y = y * (1.5 - h * y * y);
-    double s = xs * y;
-    if constexpr (!is_float) s = s + (0.5 * y) * (xs - s * s);
-    s = s * (tiny ? 0x1p-100 : 1.0);
-    s = s * (huge ? std::numeric_limits<double>::infinity() : 1.0);
-    return static_cast<T>(s);
+    return std::sqrt(x);
   }
-#endif
 }
 
 template <class T>
