@@ -31,15 +31,16 @@ struct tol;
 // slerp: batch vs orient::slerp, and batch vs a long-double reference, as the angle of
 // the rotation between the results (radians). Measured worst cases over these inputs and
 // over 10⁶ pairs in bench/accuracy.cpp (AVX2 path): float 3.6e-7, double 5.9e-16.
-// slerp_fast: batch vs the long-double reference (the bound slerp_fast documents: its
-// polynomial's 2.4e-7 rad plus rounding), vs orient::slerp_fast (the lanes differ from it
-// by rounding only) and vs orient::slerp (both errors).
+// slerp_fast: batch vs the long-double reference (slerp_fast's bound: float 3.7e-7 rad,
+// double 1.7e-10, its polynomials; measured for the lanes over 10⁶ pairs: 3.3e-7 and
+// 1.7e-10), vs orient::slerp_fast (the lanes differ from it by rounding only: 3.9e-7 and
+// 6.9e-16 measured) and vs orient::slerp (both errors).
 template <>
 struct tol<float> {
   static constexpr long double rotate = 8 * 1.1920929e-7L;
   static constexpr long double slerp_ref = 4.0e-7L;
   static constexpr long double slerp_vs_scalar = 4.5e-7L;
-  static constexpr long double fast_ref = 6.0e-7L;
+  static constexpr long double fast_ref = 4.5e-7L;
   static constexpr long double fast_vs_scalar = 4.5e-7L;
 };
 template <>
@@ -47,7 +48,7 @@ struct tol<double> {
   static constexpr long double rotate = 8 * 2.220446049250313e-16L;
   static constexpr long double slerp_ref = 8.0e-16L;
   static constexpr long double slerp_vs_scalar = 1.0e-15L;
-  static constexpr long double fast_ref = 2.6e-7L;
+  static constexpr long double fast_ref = 2.5e-10L;
   static constexpr long double fast_vs_scalar = 1.5e-15L;
 };
 template <>
@@ -55,12 +56,13 @@ struct tol<long double> {
   static constexpr long double rotate = 8 * std::numeric_limits<long double>::epsilon();
   static constexpr long double slerp_ref = 64 * std::numeric_limits<long double>::epsilon();
   static constexpr long double slerp_vs_scalar = 64 * std::numeric_limits<long double>::epsilon();
-  static constexpr long double fast_ref = 2.6e-7L;
+  static constexpr long double fast_ref = 2.5e-10L;
   static constexpr long double fast_vs_scalar = 0;  // scalar path only: bit for bit
 };
 
 const std::size_t counts[] = {0, 1, 7, 8, 9, 1000};
-const batch_path paths[] = {batch_path::scalar, batch_path::avx2, batch_path::automatic};
+const batch_path paths[] = {batch_path::scalar, batch_path::avx2, batch_path::avx512,
+                            batch_path::automatic};
 
 /// Shortest-arc slerp in long double, by the textbook formula with θ from atan2 (accurate
 /// at both ends); the θ → 0 limit is the linear blend.
@@ -172,7 +174,13 @@ TYPED_TEST_SUITE(Batch, orient_test::float_types);
 
 TYPED_TEST(Batch, ActivePathIsReported) {
   const batch_path p = orient::active_batch_path();
-  EXPECT_TRUE(p == batch_path::scalar || p == batch_path::avx2);
+  EXPECT_TRUE(p == batch_path::scalar || p == batch_path::avx2 || p == batch_path::avx512);
+#if defined(__AVX512F__) && (defined(__x86_64__) || defined(_M_X64))
+  EXPECT_EQ(p, batch_path::avx512);  // the build targets AVX-512: its kernels are compiled
+#else
+  EXPECT_NE(p, batch_path::avx512);  // chosen only when the build targets it
+#endif
+  EXPECT_STREQ(orient::batch_path_name(batch_path::avx512), "avx512");
   EXPECT_STREQ(orient::batch_path_name(batch_path::scalar), "scalar");
   EXPECT_STREQ(orient::batch_path_name(batch_path::avx2), "avx2");
   EXPECT_STREQ(orient::batch_path_name(batch_path::automatic), "automatic");

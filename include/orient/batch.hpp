@@ -42,28 +42,39 @@
 #else
 #define ORIENT_DETAIL_HAS_AVX2_PATH 0
 #endif
+#if ORIENT_DETAIL_HAS_AVX2_PATH && defined(__AVX512F__) && defined(__AVX2__) && defined(__FMA__)
+#define ORIENT_DETAIL_HAS_AVX512_PATH 1
+#else
+#define ORIENT_DETAIL_HAS_AVX512_PATH 0
+#endif
 
 namespace orient {
 
-/// Which implementation a batch call uses. automatic = the fastest this CPU supports.
-/// avx2 on a CPU (or a target) without AVX2 + FMA falls back to scalar.
-enum class batch_path { automatic, scalar, avx2 };
+/// Which implementation a batch call uses. automatic = the fastest available: avx512 when
+/// the build targets AVX-512 (e.g. -march=native on a CPU that has it), else avx2 when the
+/// CPU has AVX2 + FMA (checked at run time), else scalar. A path that is not available
+/// falls back to the next one down (avx512 -> avx2 -> scalar).
+enum class batch_path { automatic, scalar, avx2, avx512 };
 
-/// "automatic", "scalar" or "avx2".
+/// "automatic", "scalar", "avx2" or "avx512".
 inline const char* batch_path_name(batch_path p) noexcept {
   switch (p) {
     case batch_path::scalar:
       return "scalar";
     case batch_path::avx2:
       return "avx2";
+    case batch_path::avx512:
+      return "avx512";
     default:
       return "automatic";
   }
 }
 
-/// The path batch_path::automatic resolves to on this machine (scalar or avx2).
+/// The path batch_path::automatic resolves to on this machine (scalar, avx2 or avx512).
 inline batch_path active_batch_path() noexcept {
-#if ORIENT_DETAIL_HAS_AVX2_PATH
+#if ORIENT_DETAIL_HAS_AVX512_PATH
+  return batch_path::avx512;
+#elif ORIENT_DETAIL_HAS_AVX2_PATH
 #if defined(__AVX2__) && defined(__FMA__)
   return batch_path::avx2;
 #else
@@ -204,13 +215,21 @@ void rotate1_scalar(const quat<T>& q, const T* x, const T* y, const T* z, T* ox,
 // rest of the program is compiled for the baseline ISA and this code runs only after
 // active_batch_path() has checked the CPU.
 // ---------------------------------------------------------------------------------------
+#if defined(__AVX2__) && defined(__FMA__)
+#define ORIENT_DETAIL_AVX2
+#else
 #define ORIENT_DETAIL_AVX2 __attribute__((target("avx2,fma")))
+#endif
 
 struct f32x8 {
   __m256 v;
+  using scalar = float;
+  static constexpr std::size_t n = 8;
 };
 struct f64x4 {
   __m256d v;
+  using scalar = double;
+  static constexpr std::size_t n = 4;
 };
 template <class T>
 struct lanes_of;
@@ -224,10 +243,16 @@ struct lanes_of<double> {
   using type = f64x4;
   static constexpr std::size_t n = 4;
 };
+template <class V>
+struct tag {
+  using type = V;
+};
 
 // float lanes
-ORIENT_DETAIL_AVX2 inline f32x8 splat(float a) noexcept { return {_mm256_set1_ps(a)}; }
-ORIENT_DETAIL_AVX2 inline f32x8 load(const float* p) noexcept { return {_mm256_loadu_ps(p)}; }
+ORIENT_DETAIL_AVX2 inline f32x8 splat(float a, f32x8) noexcept { return {_mm256_set1_ps(a)}; }
+ORIENT_DETAIL_AVX2 inline f32x8 load(const float* p, f32x8) noexcept {
+  return {_mm256_loadu_ps(p)};
+}
 ORIENT_DETAIL_AVX2 inline void store(float* p, f32x8 a) noexcept { _mm256_storeu_ps(p, a.v); }
 ORIENT_DETAIL_AVX2 inline f32x8 operator+(f32x8 a, f32x8 b) noexcept {
   return {_mm256_add_ps(a.v, b.v)};
@@ -281,8 +306,10 @@ ORIENT_DETAIL_AVX2 inline f64x4 rounded(f64x4 a) noexcept {
   __asm__("" : "+x"(a.v));
   return a;
 }
-ORIENT_DETAIL_AVX2 inline f64x4 splat(double a) noexcept { return {_mm256_set1_pd(a)}; }
-ORIENT_DETAIL_AVX2 inline f64x4 load(const double* p) noexcept { return {_mm256_loadu_pd(p)}; }
+ORIENT_DETAIL_AVX2 inline f64x4 splat(double a, f64x4) noexcept { return {_mm256_set1_pd(a)}; }
+ORIENT_DETAIL_AVX2 inline f64x4 load(const double* p, f64x4) noexcept {
+  return {_mm256_loadu_pd(p)};
+}
 ORIENT_DETAIL_AVX2 inline void store(double* p, f64x4 a) noexcept { _mm256_storeu_pd(p, a.v); }
 ORIENT_DETAIL_AVX2 inline f64x4 operator+(f64x4 a, f64x4 b) noexcept {
   return {_mm256_add_pd(a.v, b.v)};
@@ -340,8 +367,8 @@ ORIENT_DETAIL_AVX2 inline v3<V> rotate_lanes(const v4<V>& q, const v3<V>& v) noe
 
 template <class T, std::size_t n, class V>
 ORIENT_DETAIL_AVX2 inline V horner_lanes(const T (&c)[n], V u) noexcept {
-  V r = splat(c[0]);
-  for (std::size_t i = 1; i < n; ++i) r = fma(r, u, splat(c[i]));
+  V r = splat(c[0], V{});
+  for (std::size_t i = 1; i < n; ++i) r = fma(r, u, splat(c[i], V{}));
   return r;
 }
 
@@ -363,12 +390,12 @@ ORIENT_DETAIL_AVX2 inline v4<V> slerp_lanes(const v4<V>& a, const v4<V>& b0, V t
   const V s = sqrt(fma(mx, mx, fma(my, my, fma(mz, mz, mw * mw))));
   const V c = sqrt(fma(px, px, fma(py, py, fma(pz, pz, pw * pw))));
   const V big_num = s - c, big_den = s + c;
-  const V cut = c * splat(T(0.41421356237309504880));
+  const V cut = c * splat(T(0.41421356237309504880), V{});
   const V r = select_gt(s, cut, big_num, s) / select_gt(s, cut, big_den, c);
-  const V off = select_gt(s, cut, splat(T(0.78539816339744830962)), splat(T(0)));
+  const V off = select_gt(s, cut, splat(T(0.78539816339744830962), V{}), splat(T(0), V{}));
   const V half = fma(r, horner_lanes(poly<T>::atan_c, r * r), off);
   const V theta = half + half;
-  const V one = splat(T(1));
+  const V one = splat(T(1), V{});
   const V u = one - t;
   const V k = horner_lanes(poly<T>::sinc_c, theta * theta);
   const V x0 = u * theta, x1 = t * theta;
@@ -378,41 +405,39 @@ ORIENT_DETAIL_AVX2 inline v4<V> slerp_lanes(const v4<V>& a, const v4<V>& b0, V t
           fma(w0, a.w, w1 * b.w)};
 }
 
-/// orient::slerp_fast on lanes, any t: the same formula with the same coefficients
-/// (detail::slerp_fast_coeffs: Eberly's series, the shortest-path sign, then one Newton
-/// step toward unit length for float, two for double), with FMA. Terms 2..n multiply
-/// u_i by (x − 1)t² rounded once (one operation fewer than the scalar u_i(x − 1)·t²); the
-/// first term is rounded as the scalar code does, so that at t = 0 (and t = 1) it is
-/// exactly 0 (u_1 = v_1) and the weight exactly 1: the endpoints are a and ±b before the
-/// Newton step, as in slerp_fast.
+/// c[0] + c[1]x + ... + c[N−1]x^(N−1) on lanes (Horner: the lanes are independent, so
+/// the short chains of Estrin's form buy nothing here and cost multiplies).
+template <int N, class T, class V>
+ORIENT_DETAIL_AVX2 inline V horner_n(const T* c, V x) noexcept {
+  V r = splat(c[N - 1], V{});
+  for (int i = N - 2; i >= 0; --i) r = fma(r, x, splat(c[i], V{}));
+  return r;
+}
+
+/// orient::slerp_fast on lanes, any t: the same formula with the same polynomials
+/// (detail::slerp_fast_table: θ² = y·g(y) with y = 1 − |dot|, the weights s·S(s²θ²) and
+/// t·S(t²θ²), the scale from r(θ²) ≈ θ/sin θ and one Newton step on the scalar
+/// |a q0 + b q1'|²), evaluated by Horner's rule with FMA instead of Estrin's form, so the
+/// results differ from slerp_fast's by rounding only.
 template <class T, class V>
 ORIENT_DETAIL_AVX2 inline v4<V> slerp_fast_lanes(const v4<V>& a, const v4<V>& b, V t) noexcept {
-  const detail::slerp_fast_table<T>& k = detail::slerp_fast_coeffs<T>;
+  using K = detail::slerp_fast_table<T>;
+  const K& k = detail::slerp_fast_coeffs<T>;
   const V d = dot_unfused(a, b);
   const V m = sign_mask_if_negative(d);
-  const V one = splat(T(1));
-  const V xm1 = flip(d, m) - one;  // cos θ − 1 ∈ [−1, 0]
-  const V s = one - t, t2 = t * t, s2 = s * s;
-  const V xt = xm1 * t2, xs = xm1 * s2;
-  V at = one, as = one;
-  for (int i = detail::slerp_fast_terms; i >= 2; --i) {
-    const V cv = splat(k.v[i]) * xm1, cu = splat(k.u[i]);
-    at = fma(fms(cu, xt, cv), at, one);
-    as = fma(fms(cu, xs, cv), as, one);
-  }
-  const V cu = splat(k.u[1]) * xm1, cv = splat(k.v[1]) * xm1;
-  at = fma(fms(cu, t2, cv), at, one);
-  as = fma(fms(cu, s2, cv), as, one);
-  const V w0 = s * as, w1 = flip(t * at, m);
-  v4<V> r{fma(w0, a.x, w1 * b.x), fma(w0, a.y, w1 * b.y), fma(w0, a.z, w1 * b.z),
+  const V one = splat(T(1), V{});
+  const V c = flip(d, m);  // cos θ ∈ [0, 1 + a few ulps]
+  const V y = one - c;
+  const V u = y * horner_n<K::ng>(k.g, y);  // θ²
+  const V s = one - t;
+  const V wa = s * horner_n<K::ns>(k.s, (s * s) * u);  // sin(sθ)/θ
+  const V wb = t * horner_n<K::ns>(k.s, (t * t) * u);  // sin(tθ)/θ
+  const V r = horner_n<K::nr>(k.r, u);                 // ≈ θ/sin θ
+  const V e = fma(wa, wa, wb * fma(wa + wa, c, wb)) * (r * r);
+  const V f = r * fms(splat(T(-0.5), V{}), e, splat(T(-1.5), V{}));  // r·(1.5 − e/2)
+  const V w0 = wa * f, w1 = flip(wb * f, m);
+  return {fma(w0, a.x, w1 * b.x), fma(w0, a.y, w1 * b.y), fma(w0, a.z, w1 * b.z),
           fma(w0, a.w, w1 * b.w)};
-  const int steps = std::is_same_v<T, float> ? 1 : 2;
-  for (int i = 0; i < steps; ++i) {
-    const V n2 = fma(r.x, r.x, fma(r.y, r.y, fma(r.z, r.z, r.w * r.w)));
-    const V f = fms(splat(T(-0.5)), n2, splat(T(-1.5)));  // 1.5 − |r|²/2
-    r = {r.x * f, r.y * f, r.z * f, r.w * f};
-  }
-  return r;
 }
 
 /// The lane function of each kernel (kernels: below, outside the AVX2 code).
@@ -453,7 +478,7 @@ inline S* scalars(void* p, std::size_t i) noexcept {
 
 /// 8 float vec3 (24 floats) to lanes: blends put each component at its own lane, one
 /// cross-lane permute puts the lanes in order.
-ORIENT_DETAIL_AVX2 inline v3<f32x8> load_aos(const vec3<float>* p) noexcept {
+ORIENT_DETAIL_AVX2 inline v3<f32x8> load_aos(const vec3<float>* p, f32x8) noexcept {
   const __m256 a = _mm256_loadu_ps(scalars<float>(p, 0)), b = _mm256_loadu_ps(scalars<float>(p, 8)),
                c = _mm256_loadu_ps(scalars<float>(p, 16));
   const __m256 qx = _mm256_blend_ps(_mm256_blend_ps(a, b, 0x92), c, 0x24);
@@ -472,7 +497,7 @@ ORIENT_DETAIL_AVX2 inline void store_aos(vec3<float>* p, const v3<f32x8>& v) noe
   _mm256_storeu_ps(scalars<float>(p, 16), _mm256_blend_ps(_mm256_blend_ps(qx, qy, 0x49), qz, 0x92));
 }
 /// 4 double vec3 (12 doubles) to lanes.
-ORIENT_DETAIL_AVX2 inline v3<f64x4> load_aos(const vec3<double>* p) noexcept {
+ORIENT_DETAIL_AVX2 inline v3<f64x4> load_aos(const vec3<double>* p, f64x4) noexcept {
   const __m256d a = _mm256_loadu_pd(scalars<double>(p, 0)),
                 b = _mm256_loadu_pd(scalars<double>(p, 4)),
                 c = _mm256_loadu_pd(scalars<double>(p, 8));
@@ -492,7 +517,7 @@ ORIENT_DETAIL_AVX2 inline void store_aos(vec3<double>* p, const v3<f64x4>& v) no
   _mm256_storeu_pd(scalars<double>(p, 8), _mm256_blend_pd(_mm256_blend_pd(qz, qx, 0x2), qy, 0x4));
 }
 /// 8 float quaternions to lanes: a 4 x 4 transpose in each 128-bit half.
-ORIENT_DETAIL_AVX2 inline v4<f32x8> load_aos(const quat<float>* p) noexcept {
+ORIENT_DETAIL_AVX2 inline v4<f32x8> load_aos(const quat<float>* p, f32x8) noexcept {
   const __m256 m0 = _mm256_loadu2_m128(scalars<float>(p, 16), scalars<float>(p, 0));
   const __m256 m1 = _mm256_loadu2_m128(scalars<float>(p, 20), scalars<float>(p, 4));
   const __m256 m2 = _mm256_loadu2_m128(scalars<float>(p, 24), scalars<float>(p, 8));
@@ -517,7 +542,7 @@ ORIENT_DETAIL_AVX2 inline void store_aos(quat<float>* p, const v4<f32x8>& q) noe
   _mm256_storeu2_m128(scalars<float>(p, 28), scalars<float>(p, 12), m3);
 }
 /// 4 double quaternions to lanes: a 4 x 4 transpose.
-ORIENT_DETAIL_AVX2 inline v4<f64x4> load_aos(const quat<double>* p) noexcept {
+ORIENT_DETAIL_AVX2 inline v4<f64x4> load_aos(const quat<double>* p, f64x4) noexcept {
   const __m256d q0 = _mm256_loadu_pd(scalars<double>(p, 0)),
                 q1 = _mm256_loadu_pd(scalars<double>(p, 4)),
                 q2 = _mm256_loadu_pd(scalars<double>(p, 8)),
@@ -541,23 +566,233 @@ ORIENT_DETAIL_AVX2 inline void store_aos(quat<double>* p, const v4<f64x4>& q) no
   _mm256_storeu_pd(scalars<double>(p, 12), _mm256_unpackhi_pd(t2, t3));
 }
 
-template <class T>
-ORIENT_DETAIL_AVX2 inline v4<typename lanes_of<T>::type> splat_quat(const quat<T>& q) noexcept {
-  return {splat(q.x), splat(q.y), splat(q.z), splat(q.w)};
+template <class V, class T>
+ORIENT_DETAIL_AVX2 inline v4<V> splat_quat(const quat<T>& q) noexcept {
+  return {splat(q.x, V{}), splat(q.y, V{}), splat(q.z, V{}), splat(q.w, V{})};
 }
 
-// ---- AVX2 loops. Tails (n mod lanes) go through a small padded buffer, so every element
-// gets the same lane arithmetic wherever it sits in the array. ----
+#if ORIENT_DETAIL_HAS_AVX512_PATH
+// ---------------------------------------------------------------------------------------
+// AVX-512F lanes: 16 float or 8 double. Compiled only when the build itself targets
+// AVX-512 (-march with __AVX512F__), so they need no target attribute and no CPU check.
+// The same lane functions as above (rotate_lanes, slerp_lanes, slerp_fast_lanes) run on
+// them; only the loads, stores and lane operations differ.
+// ---------------------------------------------------------------------------------------
+struct f32x16 {
+  __m512 v;
+  using scalar = float;
+  static constexpr std::size_t n = 16;
+};
+struct f64x8 {
+  __m512d v;
+  using scalar = double;
+  static constexpr std::size_t n = 8;
+};
 
-template <class T>
-ORIENT_DETAIL_AVX2 void rotate1_soa_avx2(const quat<T>& q, const T* x, const T* y, const T* z,
+inline f32x16 splat(float a, f32x16) noexcept { return {_mm512_set1_ps(a)}; }
+inline f32x16 load(const float* p, f32x16) noexcept { return {_mm512_loadu_ps(p)}; }
+inline void store(float* p, f32x16 a) noexcept { _mm512_storeu_ps(p, a.v); }
+inline f32x16 operator+(f32x16 a, f32x16 b) noexcept { return {_mm512_add_ps(a.v, b.v)}; }
+inline f32x16 operator-(f32x16 a, f32x16 b) noexcept { return {_mm512_sub_ps(a.v, b.v)}; }
+inline f32x16 operator*(f32x16 a, f32x16 b) noexcept { return {_mm512_mul_ps(a.v, b.v)}; }
+inline f32x16 operator/(f32x16 a, f32x16 b) noexcept { return {_mm512_div_ps(a.v, b.v)}; }
+inline f32x16 fma(f32x16 a, f32x16 b, f32x16 c) noexcept {
+  return {_mm512_fmadd_ps(a.v, b.v, c.v)};
+}
+inline f32x16 fms(f32x16 a, f32x16 b, f32x16 c) noexcept {
+  return {_mm512_fmsub_ps(a.v, b.v, c.v)};
+}
+inline f32x16 sqrt(f32x16 a) noexcept { return {_mm512_sqrt_ps(a.v)}; }
+inline f32x16 sign_mask_if_negative(f32x16 d) noexcept {
+  return {_mm512_maskz_mov_ps(_mm512_cmp_ps_mask(d.v, _mm512_setzero_ps(), _CMP_LT_OQ),
+                              _mm512_set1_ps(-0.0f))};
+}
+inline f32x16 flip(f32x16 a, f32x16 mask) noexcept {
+  return {
+      _mm512_castsi512_ps(_mm512_xor_si512(_mm512_castps_si512(a.v), _mm512_castps_si512(mask.v)))};
+}
+inline f32x16 select_gt(f32x16 a, f32x16 b, f32x16 x, f32x16 y) noexcept {
+  return {_mm512_mask_blend_ps(_mm512_cmp_ps_mask(a.v, b.v, _CMP_GT_OQ), y.v, x.v)};
+}
+inline bool all_unit_interval(f32x16 t) noexcept {
+  return (_mm512_cmp_ps_mask(t.v, _mm512_setzero_ps(), _CMP_GE_OQ) &
+          _mm512_cmp_ps_mask(t.v, _mm512_set1_ps(1.0f), _CMP_LE_OQ)) == 0xffff;
+}
+inline f32x16 rounded(f32x16 a) noexcept {
+  __asm__("" : "+v"(a.v));
+  return a;
+}
+
+inline f64x8 splat(double a, f64x8) noexcept { return {_mm512_set1_pd(a)}; }
+inline f64x8 load(const double* p, f64x8) noexcept { return {_mm512_loadu_pd(p)}; }
+inline void store(double* p, f64x8 a) noexcept { _mm512_storeu_pd(p, a.v); }
+inline f64x8 operator+(f64x8 a, f64x8 b) noexcept { return {_mm512_add_pd(a.v, b.v)}; }
+inline f64x8 operator-(f64x8 a, f64x8 b) noexcept { return {_mm512_sub_pd(a.v, b.v)}; }
+inline f64x8 operator*(f64x8 a, f64x8 b) noexcept { return {_mm512_mul_pd(a.v, b.v)}; }
+inline f64x8 operator/(f64x8 a, f64x8 b) noexcept { return {_mm512_div_pd(a.v, b.v)}; }
+inline f64x8 fma(f64x8 a, f64x8 b, f64x8 c) noexcept { return {_mm512_fmadd_pd(a.v, b.v, c.v)}; }
+inline f64x8 fms(f64x8 a, f64x8 b, f64x8 c) noexcept { return {_mm512_fmsub_pd(a.v, b.v, c.v)}; }
+inline f64x8 sqrt(f64x8 a) noexcept { return {_mm512_sqrt_pd(a.v)}; }
+inline f64x8 sign_mask_if_negative(f64x8 d) noexcept {
+  return {_mm512_maskz_mov_pd(_mm512_cmp_pd_mask(d.v, _mm512_setzero_pd(), _CMP_LT_OQ),
+                              _mm512_set1_pd(-0.0))};
+}
+inline f64x8 flip(f64x8 a, f64x8 mask) noexcept {
+  return {
+      _mm512_castsi512_pd(_mm512_xor_si512(_mm512_castpd_si512(a.v), _mm512_castpd_si512(mask.v)))};
+}
+inline f64x8 select_gt(f64x8 a, f64x8 b, f64x8 x, f64x8 y) noexcept {
+  return {_mm512_mask_blend_pd(_mm512_cmp_pd_mask(a.v, b.v, _CMP_GT_OQ), y.v, x.v)};
+}
+inline bool all_unit_interval(f64x8 t) noexcept {
+  return (_mm512_cmp_pd_mask(t.v, _mm512_setzero_pd(), _CMP_GE_OQ) &
+          _mm512_cmp_pd_mask(t.v, _mm512_set1_pd(1.0), _CMP_LE_OQ)) == 0xff;
+}
+inline f64x8 rounded(f64x8 a) noexcept {
+  __asm__("" : "+v"(a.v));
+  return a;
+}
+
+/// Two-source permutes with constant indices (vpermt2ps / vpermt2pd).
+template <class I>
+inline __m512i indices(const I (&i)[sizeof(__m512i) / sizeof(I)]) noexcept {
+  return _mm512_loadu_si512(static_cast<const void*>(i));
+}
+inline __m512 permute2(__m512 a, const std::int32_t (&i)[16], __m512 b) noexcept {
+  return _mm512_permutex2var_ps(a, indices(i), b);
+}
+inline __m512d permute2(__m512d a, const std::int64_t (&i)[8], __m512d b) noexcept {
+  return _mm512_permutex2var_pd(a, indices(i), b);
+}
+
+/// 16 float vec3 (three 512-bit loads) to lanes: two two-source permutes per component.
+inline v3<f32x16> load_aos(const vec3<float>* p, f32x16) noexcept {
+  static constexpr std::int32_t x1[16] = {0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 0, 0, 0, 0, 0},
+                                x2[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 17, 20, 23, 26, 29},
+                                y1[16] = {1, 4, 7, 10, 13, 16, 19, 22, 25, 28, 31, 0, 0, 0, 0, 0},
+                                y2[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 18, 21, 24, 27, 30},
+                                z1[16] = {2, 5, 8, 11, 14, 17, 20, 23, 26, 29, 0, 0, 0, 0, 0, 0},
+                                z2[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 16, 19, 22, 25, 28, 31};
+  const __m512 a = _mm512_loadu_ps(scalars<float>(p, 0)),
+               b = _mm512_loadu_ps(scalars<float>(p, 16)),
+               c = _mm512_loadu_ps(scalars<float>(p, 32));
+  return {{permute2(permute2(a, x1, b), x2, c)},
+          {permute2(permute2(a, y1, b), y2, c)},
+          {permute2(permute2(a, z1, b), z2, c)}};
+}
+inline void store_aos(vec3<float>* p, const v3<f32x16>& v) noexcept {
+  static constexpr std::int32_t a1[16] = {0, 16, 0, 1, 17, 0, 2, 18, 0, 3, 19, 0, 4, 20, 0, 5},
+                                a2[16] = {0, 1, 16, 3, 4, 17, 6, 7, 18, 9, 10, 19, 12, 13, 20, 15},
+                                b1[16] = {21, 0, 6, 22, 0, 7, 23, 0, 8, 24, 0, 9, 25, 0, 10, 26},
+                                b2[16] = {0, 21, 2, 3, 22, 5, 6, 23, 8, 9, 24, 11, 12, 25, 14, 15},
+                                c1[16] = {0, 11, 27, 0, 12, 28, 0, 13, 29, 0, 14, 30, 0, 15, 31, 0},
+                                c2[16] = {26, 1, 2, 27, 4, 5, 28, 7, 8, 29, 10, 11, 30, 13, 14, 31};
+  _mm512_storeu_ps(scalars<float>(p, 0), permute2(permute2(v.x.v, a1, v.y.v), a2, v.z.v));
+  _mm512_storeu_ps(scalars<float>(p, 16), permute2(permute2(v.x.v, b1, v.y.v), b2, v.z.v));
+  _mm512_storeu_ps(scalars<float>(p, 32), permute2(permute2(v.x.v, c1, v.y.v), c2, v.z.v));
+}
+/// 8 double vec3 (three 512-bit loads) to lanes.
+inline v3<f64x8> load_aos(const vec3<double>* p, f64x8) noexcept {
+  static constexpr std::int64_t x1[8] = {0, 3, 6, 9, 12, 15, 0, 0},
+                                x2[8] = {0, 1, 2, 3, 4, 5, 10, 13},
+                                y1[8] = {1, 4, 7, 10, 13, 0, 0, 0},
+                                y2[8] = {0, 1, 2, 3, 4, 8, 11, 14},
+                                z1[8] = {2, 5, 8, 11, 14, 0, 0, 0},
+                                z2[8] = {0, 1, 2, 3, 4, 9, 12, 15};
+  const __m512d a = _mm512_loadu_pd(scalars<double>(p, 0)),
+                b = _mm512_loadu_pd(scalars<double>(p, 8)),
+                c = _mm512_loadu_pd(scalars<double>(p, 16));
+  return {{permute2(permute2(a, x1, b), x2, c)},
+          {permute2(permute2(a, y1, b), y2, c)},
+          {permute2(permute2(a, z1, b), z2, c)}};
+}
+inline void store_aos(vec3<double>* p, const v3<f64x8>& v) noexcept {
+  static constexpr std::int64_t a1[8] = {0, 8, 0, 1, 9, 0, 2, 10}, a2[8] = {0, 1, 8, 3, 4, 9, 6, 7},
+                                b1[8] = {0, 3, 11, 0, 4, 12, 0, 5},
+                                b2[8] = {10, 1, 2, 11, 4, 5, 12, 7},
+                                c1[8] = {13, 0, 6, 14, 0, 7, 15, 0},
+                                c2[8] = {0, 13, 2, 3, 14, 5, 6, 15};
+  _mm512_storeu_pd(scalars<double>(p, 0), permute2(permute2(v.x.v, a1, v.y.v), a2, v.z.v));
+  _mm512_storeu_pd(scalars<double>(p, 8), permute2(permute2(v.x.v, b1, v.y.v), b2, v.z.v));
+  _mm512_storeu_pd(scalars<double>(p, 16), permute2(permute2(v.x.v, c1, v.y.v), c2, v.z.v));
+}
+/// 16 float quaternions (four 512-bit loads) to lanes: x and y of quaternions 0-7 into one
+/// register, z and w into another (likewise 8-15), then the halves joined: 8 permutes.
+inline v4<f32x16> load_aos(const quat<float>* p, f32x16) noexcept {
+  static constexpr std::int32_t xy[16] = {0, 4, 8, 12, 16, 20, 24, 28, 1, 5, 9, 13, 17, 21, 25, 29},
+                                zw[16] = {2, 6, 10, 14, 18, 22, 26, 30,
+                                          3, 7, 11, 15, 19, 23, 27, 31},
+                                lo[16] = {0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23},
+                                hi[16] = {8,  9,  10, 11, 12, 13, 14, 15,
+                                          24, 25, 26, 27, 28, 29, 30, 31};
+  const __m512 m0 = _mm512_loadu_ps(scalars<float>(p, 0)),
+               m1 = _mm512_loadu_ps(scalars<float>(p, 16)),
+               m2 = _mm512_loadu_ps(scalars<float>(p, 32)),
+               m3 = _mm512_loadu_ps(scalars<float>(p, 48));
+  const __m512 xy0 = permute2(m0, xy, m1), zw0 = permute2(m0, zw, m1);  // quaternions 0-7
+  const __m512 xy1 = permute2(m2, xy, m3), zw1 = permute2(m2, zw, m3);  // 8-15
+  return {{permute2(xy0, lo, xy1)},
+          {permute2(xy0, hi, xy1)},
+          {permute2(zw0, lo, zw1)},
+          {permute2(zw0, hi, zw1)}};
+}
+inline void store_aos(quat<float>* p, const v4<f32x16>& q) noexcept {
+  static constexpr std::int32_t lo[16] = {0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23},
+                                hi[16] = {8,  24, 9,  25, 10, 26, 11, 27,
+                                          12, 28, 13, 29, 14, 30, 15, 31},
+                                q0[16] = {0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23},
+                                q1[16] = {8,  9,  24, 25, 10, 11, 26, 27,
+                                          12, 13, 28, 29, 14, 15, 30, 31};
+  const __m512 xy0 = permute2(q.x.v, lo, q.y.v), xy1 = permute2(q.x.v, hi, q.y.v);
+  const __m512 zw0 = permute2(q.z.v, lo, q.w.v), zw1 = permute2(q.z.v, hi, q.w.v);
+  _mm512_storeu_ps(scalars<float>(p, 0), permute2(xy0, q0, zw0));
+  _mm512_storeu_ps(scalars<float>(p, 16), permute2(xy0, q1, zw0));
+  _mm512_storeu_ps(scalars<float>(p, 32), permute2(xy1, q0, zw1));
+  _mm512_storeu_ps(scalars<float>(p, 48), permute2(xy1, q1, zw1));
+}
+/// 8 double quaternions (four 512-bit loads) to lanes, the same way.
+inline v4<f64x8> load_aos(const quat<double>* p, f64x8) noexcept {
+  static constexpr std::int64_t xy[8] = {0, 4, 8, 12, 1, 5, 9, 13},
+                                zw[8] = {2, 6, 10, 14, 3, 7, 11, 15},
+                                lo[8] = {0, 1, 2, 3, 8, 9, 10, 11},
+                                hi[8] = {4, 5, 6, 7, 12, 13, 14, 15};
+  const __m512d m0 = _mm512_loadu_pd(scalars<double>(p, 0)),
+                m1 = _mm512_loadu_pd(scalars<double>(p, 8)),
+                m2 = _mm512_loadu_pd(scalars<double>(p, 16)),
+                m3 = _mm512_loadu_pd(scalars<double>(p, 24));
+  const __m512d xy0 = permute2(m0, xy, m1), zw0 = permute2(m0, zw, m1);  // quaternions 0-3
+  const __m512d xy1 = permute2(m2, xy, m3), zw1 = permute2(m2, zw, m3);  // 4-7
+  return {{permute2(xy0, lo, xy1)},
+          {permute2(xy0, hi, xy1)},
+          {permute2(zw0, lo, zw1)},
+          {permute2(zw0, hi, zw1)}};
+}
+inline void store_aos(quat<double>* p, const v4<f64x8>& q) noexcept {
+  static constexpr std::int64_t lo[8] = {0, 1, 2, 3, 8, 9, 10, 11},
+                                hi[8] = {4, 5, 6, 7, 12, 13, 14, 15},
+                                q0[8] = {0, 4, 8, 12, 1, 5, 9, 13},
+                                q1[8] = {2, 6, 10, 14, 3, 7, 11, 15};
+  const __m512d xy0 = permute2(q.x.v, lo, q.y.v), xy1 = permute2(q.x.v, hi, q.y.v);
+  const __m512d zw0 = permute2(q.z.v, lo, q.w.v), zw1 = permute2(q.z.v, hi, q.w.v);
+  _mm512_storeu_pd(scalars<double>(p, 0), permute2(xy0, q0, zw0));
+  _mm512_storeu_pd(scalars<double>(p, 8), permute2(xy0, q1, zw0));
+  _mm512_storeu_pd(scalars<double>(p, 16), permute2(xy1, q0, zw1));
+  _mm512_storeu_pd(scalars<double>(p, 24), permute2(xy1, q1, zw1));
+}
+#endif  // ORIENT_DETAIL_HAS_AVX512_PATH
+
+// ---- SIMD loops, for any lane type V (AVX2, and AVX-512 when the build targets it). Tails (n mod
+// lanes) go through a small padded buffer, so every element gets the same lane arithmetic wherever
+// it sits in the array. ----
+
+template <class V, class T>
+ORIENT_DETAIL_AVX2 void rotate1_soa_simd(const quat<T>& q, const T* x, const T* y, const T* z,
                                          T* ox, T* oy, T* oz, std::size_t n) noexcept {
-  using V = typename lanes_of<T>::type;
-  constexpr std::size_t L = lanes_of<T>::n;
-  const v4<V> qq = splat_quat(q);
+  constexpr std::size_t L = V::n;
+  const v4<V> qq = splat_quat<V>(q);
   std::size_t i = 0;
   for (; i + L <= n; i += L) {
-    const v3<V> r = rotate_lanes(qq, v3<V>{load(x + i), load(y + i), load(z + i)});
+    const v3<V> r = rotate_lanes(qq, v3<V>{load(x + i, V{}), load(y + i, V{}), load(z + i, V{})});
     store(ox + i, r.x), store(oy + i, r.y), store(oz + i, r.z);
   }
   if (i == n) return;
@@ -565,76 +800,77 @@ ORIENT_DETAIL_AVX2 void rotate1_soa_avx2(const quat<T>& q, const T* x, const T* 
   const std::size_t m = n - i;
   std::memcpy(bx, x + i, m * sizeof(T)), std::memcpy(by, y + i, m * sizeof(T)),
       std::memcpy(bz, z + i, m * sizeof(T));
-  const v3<V> r = rotate_lanes(qq, v3<V>{load(bx), load(by), load(bz)});
+  const v3<V> r = rotate_lanes(qq, v3<V>{load(bx, V{}), load(by, V{}), load(bz, V{})});
   store(bx, r.x), store(by, r.y), store(bz, r.z);
   std::memcpy(ox + i, bx, m * sizeof(T)), std::memcpy(oy + i, by, m * sizeof(T)),
       std::memcpy(oz + i, bz, m * sizeof(T));
 }
 
-template <class T>
-ORIENT_DETAIL_AVX2 void rotate_soa_avx2(const T* qx, const T* qy, const T* qz, const T* qw,
+template <class V, class T>
+ORIENT_DETAIL_AVX2 void rotate_soa_simd(const T* qx, const T* qy, const T* qz, const T* qw,
                                         const T* x, const T* y, const T* z, T* ox, T* oy, T* oz,
                                         std::size_t n) noexcept {
-  using V = typename lanes_of<T>::type;
-  constexpr std::size_t L = lanes_of<T>::n;
+  constexpr std::size_t L = V::n;
   std::size_t i = 0;
   for (; i + L <= n; i += L) {
-    const v3<V> r = rotate_lanes(v4<V>{load(qx + i), load(qy + i), load(qz + i), load(qw + i)},
-                                 v3<V>{load(x + i), load(y + i), load(z + i)});
+    const v3<V> r = rotate_lanes(
+        v4<V>{load(qx + i, V{}), load(qy + i, V{}), load(qz + i, V{}), load(qw + i, V{})},
+        v3<V>{load(x + i, V{}), load(y + i, V{}), load(z + i, V{})});
     store(ox + i, r.x), store(oy + i, r.y), store(oz + i, r.z);
   }
   for (; i < n; ++i) {  // tail: the same fused formula, one lane at a time
     T b[7][L] = {};
     const T* src[7] = {qx, qy, qz, qw, x, y, z};
     for (int k = 0; k < 7; ++k) b[k][0] = src[k][i];
-    const v3<V> r = rotate_lanes(v4<V>{load(b[0]), load(b[1]), load(b[2]), load(b[3])},
-                                 v3<V>{load(b[4]), load(b[5]), load(b[6])});
+    const v3<V> r =
+        rotate_lanes(v4<V>{load(b[0], V{}), load(b[1], V{}), load(b[2], V{}), load(b[3], V{})},
+                     v3<V>{load(b[4], V{}), load(b[5], V{}), load(b[6], V{})});
     store(b[4], r.x), store(b[5], r.y), store(b[6], r.z);
     ox[i] = b[4][0], oy[i] = b[5][0], oz[i] = b[6][0];
   }
 }
 
-template <class T>
-ORIENT_DETAIL_AVX2 void rotate1_aos_avx2(const quat<T>& q, const vec3<T>* in, vec3<T>* out,
+template <class V, class T>
+ORIENT_DETAIL_AVX2 void rotate1_aos_simd(const quat<T>& q, const vec3<T>* in, vec3<T>* out,
                                          std::size_t n) noexcept {
-  using V = typename lanes_of<T>::type;
-  constexpr std::size_t L = lanes_of<T>::n;
-  const v4<V> qq = splat_quat(q);
+  constexpr std::size_t L = V::n;
+  const v4<V> qq = splat_quat<V>(q);
   std::size_t i = 0;
-  for (; i + L <= n; i += L) store_aos(out + i, rotate_lanes(qq, load_aos(in + i)));
+  for (; i + L <= n; i += L) store_aos(out + i, rotate_lanes(qq, load_aos(in + i, V{})));
   if (i == n) return;
   vec3<T> buf[L] = {};
   std::memcpy(static_cast<void*>(buf), in + i, (n - i) * sizeof(vec3<T>));
-  store_aos(buf, rotate_lanes(qq, load_aos(buf)));
+  store_aos(buf, rotate_lanes(qq, load_aos(buf, V{})));
   std::memcpy(static_cast<void*>(out + i), buf, (n - i) * sizeof(vec3<T>));
 }
 
-template <class T>
-ORIENT_DETAIL_AVX2 void rotate_aos_avx2(const quat<T>* q, const vec3<T>* in, vec3<T>* out,
+template <class V, class T>
+ORIENT_DETAIL_AVX2 void rotate_aos_simd(const quat<T>* q, const vec3<T>* in, vec3<T>* out,
                                         std::size_t n) noexcept {
-  constexpr std::size_t L = lanes_of<T>::n;
+  constexpr std::size_t L = V::n;
   std::size_t i = 0;
-  for (; i + L <= n; i += L) store_aos(out + i, rotate_lanes(load_aos(q + i), load_aos(in + i)));
+  for (; i + L <= n; i += L)
+    store_aos(out + i, rotate_lanes(load_aos(q + i, V{}), load_aos(in + i, V{})));
   if (i == n) return;
   quat<T> qb[L];
   vec3<T> vb[L] = {};
   std::memcpy(static_cast<void*>(qb), q + i, (n - i) * sizeof(quat<T>));
   std::memcpy(static_cast<void*>(vb), in + i, (n - i) * sizeof(vec3<T>));
-  store_aos(vb, rotate_lanes(load_aos(qb), load_aos(vb)));
+  store_aos(vb, rotate_lanes(load_aos(qb, V{}), load_aos(vb, V{})));
   std::memcpy(static_cast<void*>(out + i), vb, (n - i) * sizeof(vec3<T>));
 }
 
 /// Slerp (kernel K) of AoS pairs; t is one value (t_step = 0) or an array (t_step = 1).
-template <class K, class T>
-ORIENT_DETAIL_AVX2 void slerp_aos_avx2(const quat<T>* a, const quat<T>* b, const T* t,
+template <class V, class K, class T>
+ORIENT_DETAIL_AVX2 void slerp_aos_simd(const quat<T>* a, const quat<T>* b, const T* t,
                                        std::size_t t_step, quat<T>* out, std::size_t n) noexcept {
-  using V = typename lanes_of<T>::type;
-  constexpr std::size_t L = lanes_of<T>::n;
+  constexpr std::size_t L = V::n;
   std::size_t i = 0;
   for (; i + L <= n; i += L) {
-    const V tv = t_step ? load(t + i) : splat(*t);
+    const V tv = t_step ? load(t + i, V{}) : splat(*t, V{});
     if (!K::unit_t_only || all_unit_interval(tv)) {
-      store_aos(out + i, lane_kernel<K>::template lanes<T>(load_aos(a + i), load_aos(b + i), tv));
+      store_aos(out + i,
+                lane_kernel<K>::template lanes<T>(load_aos(a + i, V{}), load_aos(b + i, V{}), tv));
     } else {
       for (std::size_t k = i; k < i + L; ++k) out[k] = K::one(a[k], b[k], t[k * t_step]);
     }
@@ -646,9 +882,9 @@ ORIENT_DETAIL_AVX2 void slerp_aos_avx2(const quat<T>* a, const quat<T>* b, const
   std::memcpy(static_cast<void*>(ab), a + i, m * sizeof(quat<T>));
   std::memcpy(static_cast<void*>(bb), b + i, m * sizeof(quat<T>));
   for (std::size_t k = 0; k < m; ++k) tb[k] = t[(i + k) * t_step];
-  const V tv = load(tb);
+  const V tv = load(tb, V{});
   if (!K::unit_t_only || all_unit_interval(tv)) {
-    store_aos(ob, lane_kernel<K>::template lanes<T>(load_aos(ab), load_aos(bb), tv));
+    store_aos(ob, lane_kernel<K>::template lanes<T>(load_aos(ab, V{}), load_aos(bb, V{}), tv));
   } else {
     for (std::size_t k = 0; k < m; ++k) ob[k] = K::one(ab[k], bb[k], tb[k]);
   }
@@ -656,18 +892,18 @@ ORIENT_DETAIL_AVX2 void slerp_aos_avx2(const quat<T>* a, const quat<T>* b, const
 }
 
 /// Slerp (kernel K) of SoA pairs; t_step as above.
-template <class K, class T>
-ORIENT_DETAIL_AVX2 void slerp_soa_avx2(const T* const a[4], const T* const b[4], const T* t,
+template <class V, class K, class T>
+ORIENT_DETAIL_AVX2 void slerp_soa_simd(const T* const a[4], const T* const b[4], const T* t,
                                        std::size_t t_step, T* const o[4], std::size_t n) noexcept {
-  using V = typename lanes_of<T>::type;
-  constexpr std::size_t L = lanes_of<T>::n;
+  constexpr std::size_t L = V::n;
   std::size_t i = 0;
   for (; i + L <= n; i += L) {
-    const V tv = t_step ? load(t + i) : splat(*t);
+    const V tv = t_step ? load(t + i, V{}) : splat(*t, V{});
     if (!K::unit_t_only || all_unit_interval(tv)) {
       const v4<V> r = lane_kernel<K>::template lanes<T>(
-          v4<V>{load(a[0] + i), load(a[1] + i), load(a[2] + i), load(a[3] + i)},
-          v4<V>{load(b[0] + i), load(b[1] + i), load(b[2] + i), load(b[3] + i)}, tv);
+          v4<V>{load(a[0] + i, V{}), load(a[1] + i, V{}), load(a[2] + i, V{}), load(a[3] + i, V{})},
+          v4<V>{load(b[0] + i, V{}), load(b[1] + i, V{}), load(b[2] + i, V{}), load(b[3] + i, V{})},
+          tv);
       store(o[0] + i, r.x), store(o[1] + i, r.y), store(o[2] + i, r.z), store(o[3] + i, r.w);
     } else {
       for (std::size_t k = i; k < i + L; ++k) {
@@ -687,7 +923,7 @@ ORIENT_DETAIL_AVX2 void slerp_soa_avx2(const T* const a[4], const T* const b[4],
     bb[k] = quat<T>::from_xyzw(b[0][i + k], b[1][i + k], b[2][i + k], b[3][i + k]);
     tb[k] = t[(i + k) * t_step];
   }
-  slerp_aos_avx2<K>(ab, bb, tb, 1, ob, L);
+  slerp_aos_simd<V, K>(ab, bb, tb, 1, ob, L);
   for (std::size_t k = 0; k < m; ++k) {
     o[0][i + k] = ob[k].x, o[1][i + k] = ob[k].y, o[2][i + k] = ob[k].z, o[3][i + k] = ob[k].w;
   }
@@ -695,15 +931,25 @@ ORIENT_DETAIL_AVX2 void slerp_soa_avx2(const T* const a[4], const T* const b[4],
 #undef ORIENT_DETAIL_AVX2
 #endif  // ORIENT_DETAIL_HAS_AVX2_PATH
 
-/// True when the AVX2 kernels should run for T under path p.
-template <class T>
-bool use_avx2(batch_path p) noexcept {
+/// Runs f(tag<V>{}) with the lane type V of path p for T and returns true, or returns
+/// false when p resolves to the scalar path (or T is long double).
+template <class T, class F>
+bool run_simd(batch_path p, F&& f) noexcept {
 #if ORIENT_DETAIL_HAS_AVX2_PATH
   if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-    return p != batch_path::scalar && active_batch_path() == batch_path::avx2;
+    if (p == batch_path::scalar) return false;
+#if ORIENT_DETAIL_HAS_AVX512_PATH
+    if (p != batch_path::avx2) {
+      f(tag<std::conditional_t<std::is_same_v<T, float>, f32x16, f64x8>>{});
+      return true;
+    }
+#endif
+    if (active_batch_path() == batch_path::scalar) return false;
+    f(tag<typename lanes_of<T>::type>{});
+    return true;
   }
 #endif
-  (void)p;
+  (void)p, (void)f;
   return false;
 }
 
@@ -718,9 +964,10 @@ template <class T>
 void rotate(const quat<T>& q, const vec3<T>* in, vec3<T>* out, std::size_t n,
             batch_path path = batch_path::automatic) noexcept {
 #if ORIENT_DETAIL_HAS_AVX2_PATH
-  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-    if (detail::batch::use_avx2<T>(path)) return detail::batch::rotate1_aos_avx2(q, in, out, n);
-  }
+  if (detail::batch::run_simd<T>(path, [&](auto v) {
+        detail::batch::rotate1_aos_simd<typename decltype(v)::type>(q, in, out, n);
+      }))
+    return;
 #endif
   (void)path;
   for (std::size_t i = 0; i < n; ++i) out[i] = q * in[i];
@@ -731,9 +978,10 @@ template <class T>
 void rotate(const quat<T>* q, const vec3<T>* in, vec3<T>* out, std::size_t n,
             batch_path path = batch_path::automatic) noexcept {
 #if ORIENT_DETAIL_HAS_AVX2_PATH
-  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-    if (detail::batch::use_avx2<T>(path)) return detail::batch::rotate_aos_avx2(q, in, out, n);
-  }
+  if (detail::batch::run_simd<T>(path, [&](auto v) {
+        detail::batch::rotate_aos_simd<typename decltype(v)::type>(q, in, out, n);
+      }))
+    return;
 #endif
   (void)path;
   for (std::size_t i = 0; i < n; ++i) out[i] = q[i] * in[i];
@@ -746,9 +994,10 @@ template <class K, class T>
 void slerp_aos(const quat<T>* a, const quat<T>* b, const T* t, std::size_t t_step, quat<T>* out,
                std::size_t n, batch_path path) noexcept {
 #if ORIENT_DETAIL_HAS_AVX2_PATH
-  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-    if (use_avx2<T>(path)) return slerp_aos_avx2<K>(a, b, t, t_step, out, n);
-  }
+  if (run_simd<T>(path, [&](auto v) {
+        slerp_aos_simd<typename decltype(v)::type, K>(a, b, t, t_step, out, n);
+      }))
+    return;
 #endif
   (void)path;
   for (std::size_t i = 0; i < n; ++i) out[i] = K::one(a[i], b[i], t[i * t_step]);
@@ -777,11 +1026,11 @@ void slerp(const quat<T>* a, const quat<T>* b, const T* t, quat<T>* out, std::si
 
 /// out[i] = slerp_fast(a[i], b[i], t) for i < n: the fast slerp (no trigonometric call,
 /// no division, no sqrt) on many pairs. The scalar path is orient::slerp_fast itself, bit
-/// for bit; the AVX2 lanes evaluate the same formula with the same coefficients, with FMA
-/// (see detail::batch::slerp_fast_lanes). Worst rotation-angle error against a long-double
-/// reference: FAST_ERR; AVX2 lanes against orient::slerp_fast: FAST_VS_SCALAR.
-/// Unit inputs, t in [0, 1] (outside it the error grows fast, as for slerp_fast). t = 0
-/// and t = 1 give a and ±b to within an ulp; a == ±b gives a. NaN in, NaN out.
+/// for bit; the SIMD lanes evaluate the same formula with the same polynomials, by Horner's
+/// rule with FMA (detail::batch::slerp_fast_lanes). Worst rotation-angle error against a
+/// long-double reference: FAST_ERR; AVX2 lanes against orient::slerp_fast: FAST_VS_SCALAR. Unit
+/// inputs, t in [0, 1] (outside it the error grows fast, as for slerp_fast). t = 0 and t = 1 give a
+/// and ±b to within an ulp; a == ±b gives a. NaN in, NaN out.
 template <class T>
 void slerp_fast(const quat<T>* a, const quat<T>* b, detail::non_deduced_t<T> t, quat<T>* out,
                 std::size_t n, batch_path path = batch_path::automatic) noexcept {
@@ -814,12 +1063,11 @@ void rotate(const quat<T>& q, const vec3_soa<T>& in, vec3_soa<T>& out,
             batch_path path = batch_path::automatic) noexcept {
   const std::size_t n = detail::batch::common_size(in, out);
 #if ORIENT_DETAIL_HAS_AVX2_PATH
-  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-    if (detail::batch::use_avx2<T>(path)) {
-      return detail::batch::rotate1_soa_avx2(q, in.x.data(), in.y.data(), in.z.data(), out.x.data(),
-                                             out.y.data(), out.z.data(), n);
-    }
-  }
+  if (detail::batch::run_simd<T>(path, [&](auto v) {
+        detail::batch::rotate1_soa_simd<typename decltype(v)::type>(
+            q, in.x.data(), in.y.data(), in.z.data(), out.x.data(), out.y.data(), out.z.data(), n);
+      }))
+    return;
 #endif
   (void)path;
   detail::batch::rotate1_scalar(q, in.x.data(), in.y.data(), in.z.data(), out.x.data(),
@@ -835,13 +1083,12 @@ void rotate(const quat_soa<T>& q, const vec3_soa<T>& in, vec3_soa<T>& out,
                             ? detail::batch::common_size(in, out)
                             : detail::batch::common_size(in, q);
 #if ORIENT_DETAIL_HAS_AVX2_PATH
-  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-    if (detail::batch::use_avx2<T>(path)) {
-      return detail::batch::rotate_soa_avx2(q.x.data(), q.y.data(), q.z.data(), q.w.data(),
-                                            in.x.data(), in.y.data(), in.z.data(), out.x.data(),
-                                            out.y.data(), out.z.data(), n);
-    }
-  }
+  if (detail::batch::run_simd<T>(path, [&](auto v) {
+        detail::batch::rotate_soa_simd<typename decltype(v)::type>(
+            q.x.data(), q.y.data(), q.z.data(), q.w.data(), in.x.data(), in.y.data(), in.z.data(),
+            out.x.data(), out.y.data(), out.z.data(), n);
+      }))
+    return;
 #endif
   (void)path;
   for (std::size_t i = 0; i < n; ++i) out.set(i, q.get(i) * in.get(i));
@@ -853,14 +1100,13 @@ template <class K, class T>
 void slerp_soa(const quat_soa<T>& a, const quat_soa<T>& b, const T* t, std::size_t t_step,
                quat_soa<T>& out, std::size_t n, batch_path path) noexcept {
 #if ORIENT_DETAIL_HAS_AVX2_PATH
-  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-    if (use_avx2<T>(path)) {
-      const T* const pa[4] = {a.x.data(), a.y.data(), a.z.data(), a.w.data()};
-      const T* const pb[4] = {b.x.data(), b.y.data(), b.z.data(), b.w.data()};
-      T* const po[4] = {out.x.data(), out.y.data(), out.z.data(), out.w.data()};
-      return slerp_soa_avx2<K>(pa, pb, t, t_step, po, n);
-    }
-  }
+  if (run_simd<T>(path, [&](auto v) {
+        const T* const pa[4] = {a.x.data(), a.y.data(), a.z.data(), a.w.data()};
+        const T* const pb[4] = {b.x.data(), b.y.data(), b.z.data(), b.w.data()};
+        T* const po[4] = {out.x.data(), out.y.data(), out.z.data(), out.w.data()};
+        slerp_soa_simd<typename decltype(v)::type, K>(pa, pb, t, t_step, po, n);
+      }))
+    return;
 #endif
   (void)path;
   for (std::size_t i = 0; i < n; ++i) out.set(i, K::one(a.get(i), b.get(i), t[i * t_step]));
