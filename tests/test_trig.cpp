@@ -119,6 +119,64 @@ TYPED_TEST(Trig, SinCosWholeDomain) {
             << " eps (absolute)\n";
 }
 
+// half_sincos_exact: sin(x/2), cos(x/2) in double for every float x (the table reduction),
+// within 1 ε of double absolute (measured 0.88 ε) against long double: random bit patterns
+// (every finite float), every power of two and its neighbours up to the largest float, the
+// floats nearest the multiples of π (where the reduction cancels) including the hardest one
+// of all, 16367173 · 2^73, subnormals, ±0, ±∞ and NaN.
+TEST(TrigHalfSinCos, WholeFloatDomain) {
+  using L = long double;
+  L worst = 0;
+  const auto check = [&](float x) {
+    const orient::detail::sin_cos<double> h = orient::detail::half_sincos_exact(x);
+    const L half = L(x) / 2;
+    const L e = std::fmax(std::fabs(L(h.s) - std::sin(half)), std::fabs(L(h.c) - std::cos(half))) /
+                std::numeric_limits<double>::epsilon();
+    worst = std::fmax(worst, e);
+    return e;
+  };
+  const L bound = 1.0L;
+  orient_test::rng<float> r(85);
+  for (int i = 0; i < 300000; ++i) {
+    const auto bits = static_cast<std::uint32_t>(r.engine()());
+    float x;
+    std::memcpy(&x, &bits, sizeof x);
+    if (!std::isfinite(x)) continue;
+    ASSERT_LE(check(x), bound) << std::hexfloat << x;
+  }
+  for (float x = std::numeric_limits<float>::denorm_min();
+       x < std::numeric_limits<float>::infinity(); x *= 2.0f)
+    for (float y : {x, std::nextafter(x, 0.0f), std::nextafter(x, 1e30f)})
+      for (float sy : {y, -y}) ASSERT_LE(check(sy), bound) << std::hexfloat << sy;
+  for (int k = -100000; k <= 100000; ++k) {
+    const float x = static_cast<float>(L(k) * 3.14159265358979323846264338327950288L);
+    for (float y : {x, std::nextafter(x, 1e30f), std::nextafter(x, -1e30f)})
+      ASSERT_LE(check(y), bound) << k;
+  }
+  for (int e = 0; e <= 104; ++e)  // multiples of π near every large exponent
+    for (int j = 1; j < 64; ++j) {
+      const float x = static_cast<float>(std::ldexp(L(j) * 3.14159265358979323846L, e));
+      for (float y : {x, std::nextafter(x, 1e30f), std::nextafter(x, -1e30f)})
+        ASSERT_LE(check(y), bound) << std::hexfloat << y;
+    }
+  for (float x : {std::ldexp(16367173.0f, 73), std::numeric_limits<float>::max(),
+                  -std::numeric_limits<float>::max(), std::numeric_limits<float>::min(),
+                  std::numeric_limits<float>::denorm_min(), 8192.0f, 1e30f, 1.5707964f})
+    ASSERT_LE(check(x), bound) << std::hexfloat << x;
+  const auto zero = orient::detail::half_sincos_exact(-0.0f);
+  EXPECT_TRUE(std::signbit(zero.s) && zero.s == 0.0);
+  EXPECT_EQ(zero.c, 1.0);
+  const auto tiny = orient::detail::half_sincos_exact(-std::numeric_limits<float>::denorm_min());
+  EXPECT_TRUE(tiny.s < 0.0 && tiny.c == 1.0);
+  for (float x : {std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
+                  std::numeric_limits<float>::quiet_NaN()}) {
+    const auto h = orient::detail::half_sincos_exact(x);
+    EXPECT_TRUE(std::isnan(h.s) && std::isnan(h.c)) << x;
+  }
+  std::cout << "[measured] half_sincos_exact worst error: " << static_cast<double>(worst)
+            << " eps of double (absolute)\n";
+}
+
 // sqrt_call_free (sqrt_nonneg on g++ with AVX-512): within 0.5 ε (float: computed in double and
 // rounded once, so std::sqrt to 1e-10 ulp; the bound allows 0.501) and 1 ε (double) relative, over
 // random bit patterns covering every exponent (subnormals included).

@@ -203,43 +203,66 @@ constexpr T component(const quat<T>& q, int i) noexcept {
   return i == 0 ? q.x : (i == 1 ? q.y : q.z);
 }
 
+/// The sines and cosines of a1/2, a2/2, a3/2, in the type the quaternion product is formed
+/// in: double for float angles (half_sincos_exact: no branch and no library call for any
+/// float, so a loop of conversions vectorizes; the product in double then rounds each
+/// component once), T otherwise.
+template <class T>
+struct half_angle_type {
+  using type = T;
+};
+template <>
+struct half_angle_type<float> {
+  using type = double;
+};
+
+template <class T, class C = typename half_angle_type<T>::type>
+ORIENT_DETAIL_ALWAYS_INLINE void half_sincos3(T a1, T a2, T a3, sin_cos<C>& h1, sin_cos<C>& h2,
+                                              sin_cos<C>& h3) noexcept {
+  if constexpr (std::is_same_v<T, float>) {
+    h1 = half_sincos_exact(a1), h2 = half_sincos_exact(a2), h3 = half_sincos_exact(a3);
+  } else {
+    const T x1 = a1 * T(0.5), x2 = a2 * T(0.5), x3 = a3 * T(0.5);
+    // One range check for the three angles (a single predictable branch), then the three
+    // polynomial evaluations with no branch between them. The sum is NaN if any angle is
+    // NaN (which must not reach sincos_reduced), and in range only if each angle is.
+    if constexpr (has_trig_poly<T>) {
+      if (in_reduce_range(std::fabs(x1) + std::fabs(x2) + std::fabs(x3))) {
+        h1 = sincos_reduced(x1), h2 = sincos_reduced(x2), h3 = sincos_reduced(x3);
+        return;
+      }
+    }
+    h1 = sincos(x1), h2 = sincos(x2), h3 = sincos(x3);
+  }
+}
+
 /// q_K(a3) · q_J(a2) · q_I(a1): turns about the fixed axes I, then J, then K (I ≠ J ≠ K,
 /// K == I allowed), each basis quaternion [cos a/2, sin a/2 e]. 6 sin/cos and about 20
 /// multiplications, with no multiplication by a known zero.
 template <int I, int J, int K, class T>
 ORIENT_DETAIL_ALWAYS_INLINE quat<T> extrinsic_to_quat(T a1, T a2, T a3) noexcept {
   static_assert(I != J && J != K, "consecutive axes must differ");
+  using C = typename half_angle_type<T>::type;
   constexpr int M = 3 - I - J;               // the axis not in {I, J}
   constexpr bool cyclic = J == (I + 1) % 3;  // (I, J, M) an even permutation
-  const T x1 = a1 * T(0.5), x2 = a2 * T(0.5), x3 = a3 * T(0.5);
-  sin_cos<T> h1, h2, h3;
-  // One range check for the three angles (a single predictable branch), then the three
-  // polynomial evaluations with no branch between them. The sum is NaN if any angle is
-  // NaN (which must not reach sincos_reduced), and in range only if each angle is.
-  if constexpr (has_trig_poly<T>) {
-    if (in_reduce_range(std::fabs(x1) + std::fabs(x2) + std::fabs(x3))) {
-      h1 = sincos_reduced(x1), h2 = sincos_reduced(x2), h3 = sincos_reduced(x3);
-    } else {
-      h1 = sincos(x1), h2 = sincos(x2), h3 = sincos(x3);
-    }
-  } else {
-    h1 = sincos(x1), h2 = sincos(x2), h3 = sincos(x3);
-  }
-  const T c1 = h1.c, s1 = h1.s, c2 = h2.c, s2 = h2.s, c3 = h3.c, s3 = h3.s;
+  sin_cos<C> h1, h2, h3;
+  half_sincos3(a1, a2, a3, h1, h2, h3);
+  const C c1 = h1.c, s1 = h1.s, c2 = h2.c, s2 = h2.s, c3 = h3.c, s3 = h3.s;
   // p = q_J(a2) q_I(a1) = [c2 c1, c2 s1 e_I + c1 s2 e_J + s2 s1 (e_J × e_I)].
-  quat<T> p;
-  p.w = c2 * c1;
-  component(p, I) = c2 * s1;
-  component(p, J) = c1 * s2;
-  component(p, M) = cyclic ? -(s2 * s1) : s2 * s1;
+  C p[4];  // x, y, z, w
+  p[3] = c2 * c1;
+  p[I] = c2 * s1;
+  p[J] = c1 * s2;
+  p[M] = cyclic ? -(s2 * s1) : s2 * s1;
   // q = [c3, s3 e_K] p: w = c3 pw − s3 p_K, v = c3 pv + s3 pw e_K + s3 e_K × pv.
   constexpr int K1 = (K + 1) % 3, K2 = (K + 2) % 3;
-  quat<T> q;
-  q.w = c3 * p.w - s3 * component(p, K);
-  component(q, K) = c3 * component(p, K) + s3 * p.w;
-  component(q, K1) = c3 * component(p, K1) - s3 * component(p, K2);
-  component(q, K2) = c3 * component(p, K2) + s3 * component(p, K1);
-  return q;
+  C q[4];
+  q[3] = c3 * p[3] - s3 * p[K];
+  q[K] = c3 * p[K] + s3 * p[3];
+  q[K1] = c3 * p[K1] - s3 * p[K2];
+  q[K2] = c3 * p[K2] + s3 * p[K1];
+  return quat<T>::from_xyzw(static_cast<T>(q[0]), static_cast<T>(q[1]), static_cast<T>(q[2]),
+                            static_cast<T>(q[3]));
 }
 
 /// Where a to_euler result sits relative to gimbal lock.
