@@ -602,7 +602,9 @@ inline f32x16 fma(f32x16 a, f32x16 b, f32x16 c) noexcept {
 inline f32x16 fms(f32x16 a, f32x16 b, f32x16 c) noexcept {
   return {_mm512_fmsub_ps(a.v, b.v, c.v)};
 }
-inline f32x16 sqrt(f32x16 a) noexcept { return {_mm512_sqrt_ps(a.v)}; }
+// sqrt with an all-ones zeroing mask: the same instruction as _mm512_sqrt_ps, whose
+// _mm512_undefined_ps() g++ 12 reports as used uninitialized (-Wuninitialized) at -O3.
+inline f32x16 sqrt(f32x16 a) noexcept { return {_mm512_maskz_sqrt_ps(0xffff, a.v)}; }
 inline f32x16 sign_mask_if_negative(f32x16 d) noexcept {
   return {_mm512_maskz_mov_ps(_mm512_cmp_ps_mask(d.v, _mm512_setzero_ps(), _CMP_LT_OQ),
                               _mm512_set1_ps(-0.0f))};
@@ -632,7 +634,7 @@ inline f64x8 operator*(f64x8 a, f64x8 b) noexcept { return {_mm512_mul_pd(a.v, b
 inline f64x8 operator/(f64x8 a, f64x8 b) noexcept { return {_mm512_div_pd(a.v, b.v)}; }
 inline f64x8 fma(f64x8 a, f64x8 b, f64x8 c) noexcept { return {_mm512_fmadd_pd(a.v, b.v, c.v)}; }
 inline f64x8 fms(f64x8 a, f64x8 b, f64x8 c) noexcept { return {_mm512_fmsub_pd(a.v, b.v, c.v)}; }
-inline f64x8 sqrt(f64x8 a) noexcept { return {_mm512_sqrt_pd(a.v)}; }
+inline f64x8 sqrt(f64x8 a) noexcept { return {_mm512_maskz_sqrt_pd(0xff, a.v)}; }
 inline f64x8 sign_mask_if_negative(f64x8 d) noexcept {
   return {_mm512_maskz_mov_pd(_mm512_cmp_pd_mask(d.v, _mm512_setzero_pd(), _CMP_LT_OQ),
                               _mm512_set1_pd(-0.0))};
@@ -665,56 +667,62 @@ inline __m512d permute2(__m512d a, const std::int64_t (&i)[8], __m512d b) noexce
   return _mm512_permutex2var_pd(a, indices(i), b);
 }
 
-/// 16 float vec3 (three 512-bit loads) to lanes: two two-source permutes per component.
+/// One-source permutes with constant indices (vpermps / vpermpd; all-ones zeroing mask,
+/// as for sqrt above).
+inline __m512 permute1(__m512 a, const std::int32_t (&i)[16]) noexcept {
+  return _mm512_maskz_permutexvar_ps(0xffff, indices(i), a);
+}
+inline __m512d permute1(__m512d a, const std::int64_t (&i)[8]) noexcept {
+  return _mm512_maskz_permutexvar_pd(0xff, indices(i), a);
+}
+
+/// 16 float vec3 (three 512-bit loads) to lanes, as the 8-lane version: 3k mod 16 meets
+/// every lane once, so two masked blends put each component at its own lane and one
+/// permute puts the lanes in order (measured faster than two two-source permutes).
 inline v3<f32x16> load_aos(const vec3<float>* p, f32x16) noexcept {
-  static constexpr std::int32_t x1[16] = {0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 0, 0, 0, 0, 0},
-                                x2[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 17, 20, 23, 26, 29},
-                                y1[16] = {1, 4, 7, 10, 13, 16, 19, 22, 25, 28, 31, 0, 0, 0, 0, 0},
-                                y2[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 18, 21, 24, 27, 30},
-                                z1[16] = {2, 5, 8, 11, 14, 17, 20, 23, 26, 29, 0, 0, 0, 0, 0, 0},
-                                z2[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 16, 19, 22, 25, 28, 31};
+  static constexpr std::int32_t ix[16] = {0, 3, 6, 9, 12, 15, 2, 5, 8, 11, 14, 1, 4, 7, 10, 13},
+                                iy[16] = {1, 4, 7, 10, 13, 0, 3, 6, 9, 12, 15, 2, 5, 8, 11, 14},
+                                iz[16] = {2, 5, 8, 11, 14, 1, 4, 7, 10, 13, 0, 3, 6, 9, 12, 15};
   const __m512 a = _mm512_loadu_ps(scalars<float>(p, 0)),
                b = _mm512_loadu_ps(scalars<float>(p, 16)),
                c = _mm512_loadu_ps(scalars<float>(p, 32));
-  return {{permute2(permute2(a, x1, b), x2, c)},
-          {permute2(permute2(a, y1, b), y2, c)},
-          {permute2(permute2(a, z1, b), z2, c)}};
+  return {{permute1(_mm512_mask_blend_ps(0x2492, _mm512_mask_blend_ps(0x4924, a, b), c), ix)},
+          {permute1(_mm512_mask_blend_ps(0x4924, _mm512_mask_blend_ps(0x9249, a, b), c), iy)},
+          {permute1(_mm512_mask_blend_ps(0x9249, _mm512_mask_blend_ps(0x2492, a, b), c), iz)}};
 }
 inline void store_aos(vec3<float>* p, const v3<f32x16>& v) noexcept {
-  static constexpr std::int32_t a1[16] = {0, 16, 0, 1, 17, 0, 2, 18, 0, 3, 19, 0, 4, 20, 0, 5},
-                                a2[16] = {0, 1, 16, 3, 4, 17, 6, 7, 18, 9, 10, 19, 12, 13, 20, 15},
-                                b1[16] = {21, 0, 6, 22, 0, 7, 23, 0, 8, 24, 0, 9, 25, 0, 10, 26},
-                                b2[16] = {0, 21, 2, 3, 22, 5, 6, 23, 8, 9, 24, 11, 12, 25, 14, 15},
-                                c1[16] = {0, 11, 27, 0, 12, 28, 0, 13, 29, 0, 14, 30, 0, 15, 31, 0},
-                                c2[16] = {26, 1, 2, 27, 4, 5, 28, 7, 8, 29, 10, 11, 30, 13, 14, 31};
-  _mm512_storeu_ps(scalars<float>(p, 0), permute2(permute2(v.x.v, a1, v.y.v), a2, v.z.v));
-  _mm512_storeu_ps(scalars<float>(p, 16), permute2(permute2(v.x.v, b1, v.y.v), b2, v.z.v));
-  _mm512_storeu_ps(scalars<float>(p, 32), permute2(permute2(v.x.v, c1, v.y.v), c2, v.z.v));
+  static constexpr std::int32_t ix[16] = {0, 11, 6, 1, 12, 7, 2, 13, 8, 3, 14, 9, 4, 15, 10, 5},
+                                iy[16] = {5, 0, 11, 6, 1, 12, 7, 2, 13, 8, 3, 14, 9, 4, 15, 10},
+                                iz[16] = {10, 5, 0, 11, 6, 1, 12, 7, 2, 13, 8, 3, 14, 9, 4, 15};
+  const __m512 x = permute1(v.x.v, ix), y = permute1(v.y.v, iy), z = permute1(v.z.v, iz);
+  _mm512_storeu_ps(scalars<float>(p, 0),
+                   _mm512_mask_blend_ps(0x4924, _mm512_mask_blend_ps(0x2492, x, y), z));
+  _mm512_storeu_ps(scalars<float>(p, 16),
+                   _mm512_mask_blend_ps(0x2492, _mm512_mask_blend_ps(0x9249, x, y), z));
+  _mm512_storeu_ps(scalars<float>(p, 32),
+                   _mm512_mask_blend_ps(0x9249, _mm512_mask_blend_ps(0x4924, x, y), z));
 }
-/// 8 double vec3 (three 512-bit loads) to lanes.
+/// 8 double vec3 (three 512-bit loads) to lanes, the same way.
 inline v3<f64x8> load_aos(const vec3<double>* p, f64x8) noexcept {
-  static constexpr std::int64_t x1[8] = {0, 3, 6, 9, 12, 15, 0, 0},
-                                x2[8] = {0, 1, 2, 3, 4, 5, 10, 13},
-                                y1[8] = {1, 4, 7, 10, 13, 0, 0, 0},
-                                y2[8] = {0, 1, 2, 3, 4, 8, 11, 14},
-                                z1[8] = {2, 5, 8, 11, 14, 0, 0, 0},
-                                z2[8] = {0, 1, 2, 3, 4, 9, 12, 15};
+  static constexpr std::int64_t ix[8] = {0, 3, 6, 1, 4, 7, 2, 5}, iy[8] = {1, 4, 7, 2, 5, 0, 3, 6},
+                                iz[8] = {2, 5, 0, 3, 6, 1, 4, 7};
   const __m512d a = _mm512_loadu_pd(scalars<double>(p, 0)),
                 b = _mm512_loadu_pd(scalars<double>(p, 8)),
                 c = _mm512_loadu_pd(scalars<double>(p, 16));
-  return {{permute2(permute2(a, x1, b), x2, c)},
-          {permute2(permute2(a, y1, b), y2, c)},
-          {permute2(permute2(a, z1, b), z2, c)}};
+  return {{permute1(_mm512_mask_blend_pd(0x24, _mm512_mask_blend_pd(0x92, a, b), c), ix)},
+          {permute1(_mm512_mask_blend_pd(0x49, _mm512_mask_blend_pd(0x24, a, b), c), iy)},
+          {permute1(_mm512_mask_blend_pd(0x92, _mm512_mask_blend_pd(0x49, a, b), c), iz)}};
 }
 inline void store_aos(vec3<double>* p, const v3<f64x8>& v) noexcept {
-  static constexpr std::int64_t a1[8] = {0, 8, 0, 1, 9, 0, 2, 10}, a2[8] = {0, 1, 8, 3, 4, 9, 6, 7},
-                                b1[8] = {0, 3, 11, 0, 4, 12, 0, 5},
-                                b2[8] = {10, 1, 2, 11, 4, 5, 12, 7},
-                                c1[8] = {13, 0, 6, 14, 0, 7, 15, 0},
-                                c2[8] = {0, 13, 2, 3, 14, 5, 6, 15};
-  _mm512_storeu_pd(scalars<double>(p, 0), permute2(permute2(v.x.v, a1, v.y.v), a2, v.z.v));
-  _mm512_storeu_pd(scalars<double>(p, 8), permute2(permute2(v.x.v, b1, v.y.v), b2, v.z.v));
-  _mm512_storeu_pd(scalars<double>(p, 16), permute2(permute2(v.x.v, c1, v.y.v), c2, v.z.v));
+  static constexpr std::int64_t ix[8] = {0, 3, 6, 1, 4, 7, 2, 5}, iy[8] = {5, 0, 3, 6, 1, 4, 7, 2},
+                                iz[8] = {2, 5, 0, 3, 6, 1, 4, 7};
+  const __m512d x = permute1(v.x.v, ix), y = permute1(v.y.v, iy), z = permute1(v.z.v, iz);
+  _mm512_storeu_pd(scalars<double>(p, 0),
+                   _mm512_mask_blend_pd(0x24, _mm512_mask_blend_pd(0x92, x, y), z));
+  _mm512_storeu_pd(scalars<double>(p, 8),
+                   _mm512_mask_blend_pd(0x49, _mm512_mask_blend_pd(0x24, x, y), z));
+  _mm512_storeu_pd(scalars<double>(p, 16),
+                   _mm512_mask_blend_pd(0x92, _mm512_mask_blend_pd(0x49, x, y), z));
 }
 /// 16 float quaternions (four 512-bit loads) to lanes: x and y of quaternions 0-7 into one
 /// register, z and w into another (likewise 8-15), then the halves joined: 8 permutes.
