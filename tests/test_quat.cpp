@@ -427,6 +427,57 @@ TYPED_TEST(QuatTest, TinyAndHugeQuaternionsNormalizeAndInvert) {
   EXPECT_TRUE(near(normalize(vec3<T>{0, tiny, 0}), vec3<T>{0, 1, 0}, 0));
 }
 
+/// normalize's fast-path test (one unsigned compare on the bits for float and double) is
+/// exactly "a positive normal finite number", at and beside every boundary.
+TYPED_TEST(QuatTest, NormalizeRangeTestIsExactlyThePositiveNormals) {
+  using T = TypeParam;
+  using lim = std::numeric_limits<T>;
+  auto reference = [](T x) { return x >= lim::min() && x <= lim::max(); };
+  const T inf = lim::infinity();
+  const T cases[] = {T(0),
+                     -T(0),
+                     lim::denorm_min(),
+                     std::nextafter(lim::min(), T(0)),
+                     lim::min(),
+                     std::nextafter(lim::min(), T(1)),
+                     T(1),
+                     T(0.5),
+                     lim::max(),
+                     std::nextafter(lim::max(), T(0)),
+                     inf,
+                     -inf,
+                     nan_v<T>(),
+                     -nan_v<T>(),
+                     -lim::min(),
+                     -T(1),
+                     -lim::max(),
+                     -lim::denorm_min()};
+  for (const T x : cases) EXPECT_EQ(orient::detail::is_normal_length_sq(x), reference(x)) << x;
+  orient_test::rng<T> r(91);
+  for (int i = 0; i < 20000; ++i) {
+    const T x = std::ldexp(r.uniform(T(-1), T(1)),
+                           static_cast<int>(r.uniform(T(-1), T(1)) * T(lim::max_exponent + 60)));
+    ASSERT_EQ(orient::detail::is_normal_length_sq(x), reference(x)) << x;
+  }
+}
+
+/// normalize divides each component by the rounded |q| (one rounding each): within an ulp
+/// and a half of q/|q| in long double, and unit to 2 ulps, over random scales.
+TYPED_TEST(QuatTest, NormalizeIsWithinAnUlpAndAHalf) {
+  using T = TypeParam;
+  using L = long double;
+  orient_test::rng<T> r(92);
+  for (int i = 0; i < 20000; ++i) {
+    const quat<T> q = r.unit_quat() * std::ldexp(T(1), static_cast<int>(r.uniform(T(-60), T(60))));
+    const quat<T> u = normalize(q);
+    const L n = std::sqrt(L(q.x) * q.x + L(q.y) * q.y + L(q.z) * q.z + L(q.w) * q.w);
+    const L ref[4] = {q.x / n, q.y / n, q.z / n, q.w / n}, got[4] = {u.x, u.y, u.z, u.w};
+    for (int k = 0; k < 4; ++k) {
+      ASSERT_LE(std::fabs(got[k] - ref[k]), L(1.5) * std::numeric_limits<T>::epsilon()) << i;
+    }
+  }
+}
+
 TYPED_TEST(QuatTest, NanInNanOut) {
   using T = TypeParam;
   const quat<T> bad = quat<T>::from_wxyz(nan_v<T>(), 0, 0, 0);

@@ -235,7 +235,8 @@ quat<T> slerp_long(const quat<T>& q0, const quat<T>& q1, detail::non_deduced_t<T
 /// q1' = ±q1 as in slerp. Same path as slerp but not at constant speed (it runs fastest in
 /// the middle); cheaper. The sum is never zero for t in any range (its squared norm is at
 /// least 1/2 for unit inputs), so the result is unit and never NaN; q0 == −q1 gives q0.
-/// Inputs need not be unit. NaN in, NaN out.
+/// Inputs need not be unit (tiny and huge ones are rescaled, as by normalize; two zero
+/// inputs give the identity). NaN in, NaN out.
 template <class T>
 quat<T> nlerp(const quat<T>& q0, const quat<T>& q1, detail::non_deduced_t<T> t) noexcept {
   const T b = t * std::copysign(T(1), dot(q0, q1) + T(0));  // −t when dot < 0; no jump
@@ -243,10 +244,9 @@ quat<T> nlerp(const quat<T>& q0, const quat<T>& q1, detail::non_deduced_t<T> t) 
   const quat<T> m = quat<T>::from_xyzw(a * q0.x + b * q1.x, a * q0.y + b * q1.y,
                                        a * q0.z + b * q1.z, a * q0.w + b * q1.w);
   const T n2 = norm_sq(m);
-  // Unit-ish inputs give n2 in [1/2, 1]: one sqrt and a multiply. Anything else (tiny,
-  // huge, NaN) takes the careful path.
-  if (std::fabs(n2 - T(1)) <= T(0.75)) return m * (T(1) / std::sqrt(n2));  // NaN: false
-  return normalize(m);
+  // normalize(m), with its range test (one compare) in line and its careful path out of line.
+  if (detail::is_normal_length_sq(n2)) return m / detail::sqrt_positive(n2);
+  return detail::normalize_slow(m);  // m is never zero (see above)
 }
 
 namespace detail {

@@ -199,21 +199,35 @@ quat<T> basis_turn(int axis_index, T angle) noexcept {
   return quat<T>(std::cos(h), v);
 }
 
+/// The careful path of normalize: rescales tiny and huge q; zero gives the identity (the
+/// caller asserts). A pure function of its value argument, declared so (const): then a
+/// caller's loop need not reload its pointers after the call, which keeps the fast path
+/// as short as GLM's.
 template <class T>
-ORIENT_DETAIL_NOINLINE quat<T> normalize_slow(const quat<T>& q) noexcept {
+ORIENT_DETAIL_NOINLINE ORIENT_DETAIL_CONST quat<T> normalize_slow(quat<T> q) noexcept {
   if (auto u = try_unit_slow(q.xyzw())) return quat<T>::from_xyzw(u->x, u->y, u->z, u->w);
-  ORIENT_ASSERT(false && "orient::normalize: a zero quaternion has no direction");
   return quat<T>::identity();
+}
+/// normalize_slow and the zero-input assertion.
+template <class T>
+quat<T> normalize_slow_checked(const quat<T>& q) noexcept {
+  ORIENT_ASSERT(!(q.x == T(0) && q.y == T(0) && q.z == T(0) && q.w == T(0)) &&
+                "orient::normalize: a zero quaternion has no direction");
+  return normalize_slow(q);
 }
 }  // namespace detail
 
-/// q / |q|, robust to very small and very large q. A zero quaternion has no direction:
-/// returns the identity and ORIENT_ASSERT fires. NaN or infinity in, NaN out.
+/// q / |q|, robust to very small and very large q; each component within 1.5 ulps of the
+/// exact quotient (tested). A zero quaternion has no direction: returns the identity and
+/// ORIENT_ASSERT fires. NaN or infinity in, NaN out. The fast path is one range compare,
+/// the square-root instruction and a division, as short as GLM's normalize.
 template <class T>
-quat<T> normalize(const quat<T>& q) noexcept {
+ORIENT_DETAIL_SQRT_INLINE quat<T> normalize(const quat<T>& q) noexcept {
   const T n2 = norm_sq(q);
-  if (detail::is_normal_length_sq(n2)) return q * (T(1) / std::sqrt(n2));
-  return detail::normalize_slow(q);
+  // One division per component: one rounding (q * (1/|q|) has two), and no more
+  // instructions than the reciprocal and four multiplies.
+  if (detail::is_normal_length_sq(n2)) return q / detail::sqrt_positive(n2);
+  return detail::normalize_slow_checked(q);
 }
 
 /// q / |q|, or nullopt for the zero quaternion. NaN or infinity in, NaN out.

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <type_traits>
@@ -19,6 +21,23 @@
 #define ORIENT_DETAIL_NOINLINE __declspec(noinline)
 #else
 #define ORIENT_DETAIL_NOINLINE
+#endif
+#endif
+
+// A function with no side effect that reads no memory but its value arguments.
+#ifndef ORIENT_DETAIL_CONST
+#if defined(__GNUC__) || defined(__clang__)
+#define ORIENT_DETAIL_CONST __attribute__((const))
+#else
+#define ORIENT_DETAIL_CONST
+#endif
+#endif
+
+#ifndef ORIENT_DETAIL_SQRT_INLINE
+#if defined(__GNUC__) || defined(__clang__)
+#define ORIENT_DETAIL_SQRT_INLINE inline __attribute__((always_inline))
+#else
+#define ORIENT_DETAIL_SQRT_INLINE inline
 #endif
 #endif
 
@@ -243,10 +262,47 @@ T max_abs(vec4<T> v) noexcept {
 }
 
 /// True when |v|² = n2 is a normal, finite number: then v / sqrt(n2) neither underflows
-/// nor overflows, and normalizing takes the fast path.
+/// nor overflows, and normalizing takes the fast path. For IEEE float and double it is one
+/// unsigned compare on the bits (the positive normal numbers are one contiguous range of
+/// encodings; zero, subnormals, infinity, NaN and negatives all fall outside it), which
+/// keeps the fast path as short as a plain v * (1 / |v|) with its zero test.
 template <class T>
-constexpr bool is_normal_length_sq(T n2) noexcept {
-  return n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max();
+bool is_normal_length_sq(T n2) noexcept {
+  constexpr bool bits32 = std::numeric_limits<T>::is_iec559 && sizeof(T) == 4;
+  constexpr bool bits64 = std::numeric_limits<T>::is_iec559 && sizeof(T) == 8;
+  if constexpr (bits32 || bits64) {
+    using U = std::conditional_t<bits32, std::uint32_t, std::uint64_t>;
+    U b;
+    std::memcpy(&b, &n2, sizeof b);
+    // [encoding of min, encoding of +infinity): 0x00800000..0x7f7fffff for float
+    constexpr U lo = bits32 ? U(0x00800000u) : U(0x0010000000000000u);
+    constexpr U end = bits32 ? U(0x7f800000u) : U(0x7ff0000000000000u);
+    return U(b - lo) < U(end - lo);
+  } else {
+    return n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max();
+  }
+}
+
+/// √x for x a positive normal number (is_normal_length_sq): the square-root instruction
+/// itself. std::sqrt must also set errno for x < 0, so compilers put a compare and a call
+/// beside it, which this caller has already ruled out. Other targets: std::sqrt.
+template <class T>
+ORIENT_DETAIL_SQRT_INLINE T sqrt_positive(T x) noexcept {
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__SSE2__)
+  if constexpr (std::is_same_v<T, float>) {
+    typedef float f4 __attribute__((vector_size(16)));
+    const f4 v = {x, 0.0f, 0.0f, 0.0f};
+    return __builtin_ia32_sqrtss(v)[0];
+  } else if constexpr (std::is_same_v<T, double>) {
+    typedef double d2 __attribute__((vector_size(16)));
+    const d2 v = {x, 0.0};
+    return __builtin_ia32_sqrtsd(v)[0];
+  } else {
+    return std::sqrt(x);
+  }
+#else
+  return std::sqrt(x);
+#endif
 }
 
 /// The slow path of try_unit, kept out of line so that loops over the fast path stay as
