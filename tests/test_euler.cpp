@@ -8,6 +8,7 @@
 #include <iostream>
 #include <limits>
 #include <orient/euler.hpp>
+#include <vector>
 
 #include "support/approx.hpp"
 #include "support/euler_cases.hpp"
@@ -429,3 +430,66 @@ TYPED_TEST(Euler, NanInNanOut) {
 }
 
 }  // namespace
+
+// Both ways of forming the float half-angle sines and cosines (the exact table reduction
+// with the product in double, the default of g++ with AVX-512, and the float polynomials,
+// the default elsewhere) in every build, all 12 sequences, against the same product in
+// long double: ordinary angles, huge ones (the table reduction is exact up to the largest
+// float, std::sin/cos beyond the polynomial range), ±0, and NaN and infinity giving NaN.
+// The table path holds 2 ε (measured 1.5 ε), the float polynomials 4 ε.
+template <bool exact_table>
+long double float_to_quat_worst(const std::vector<float>& angles, long double tol) {
+  orient_test::rng<float> r(87);
+  long double worst = 0;
+  for (axes a : all_axes) {
+    for (int n = 0; n < 3000; ++n) {
+      const auto pick = [&] {
+        return n % 3 == 0 ? angles[static_cast<std::size_t>(r.engine()() % angles.size())]
+                          : r.uniform(-7.0f, 7.0f);
+      };
+      const float a1 = pick(), a2 = pick(), a3 = pick();
+      const long double err = detail::with_axes(a, [&](auto i, auto j, auto k) {
+        constexpr int I = decltype(i)::value, J = decltype(j)::value, K = decltype(k)::value;
+        const quat<float> q = detail::extrinsic_to_quat<I, J, K, float, exact_table>(a1, a2, a3);
+        const quat<long double> ref = detail::extrinsic_to_quat<I, J, K, long double>(
+            static_cast<long double>(a1), static_cast<long double>(a2),
+            static_cast<long double>(a3));
+        const quat<long double> ql = quat<long double>::from_xyzw(q.x, q.y, q.z, q.w);
+        return 2 * std::fmin(norm(ql - ref), norm(ql + ref));  // the angle, to first order
+      });
+      worst = std::fmax(worst, err);
+      EXPECT_LE(err, tol) << a1 << " " << a2 << " " << a3;
+    }
+    const float inf = std::numeric_limits<float>::infinity();
+    for (float bad : {std::numeric_limits<float>::quiet_NaN(), inf, -inf}) {
+      detail::with_axes(a, [&](auto i, auto j, auto k) {
+        constexpr int I = decltype(i)::value, J = decltype(j)::value, K = decltype(k)::value;
+        const quat<float> q = detail::extrinsic_to_quat<I, J, K, float, exact_table>(0.5f, bad, 1);
+        EXPECT_TRUE(std::isnan(q.w) && std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z));
+      });
+    }
+  }
+  return worst;
+}
+
+TEST(EulerFloat, BothHalfAnglePathsAllSequences) {
+  const std::vector<float> angles = {0.0f,
+                                     -0.0f,
+                                     1e-30f,
+                                     -1e-40f,
+                                     3.14159274f,
+                                     -6.28318548f,
+                                     8191.9f,
+                                     8192.5f,
+                                     1e5f,
+                                     -3e7f,
+                                     1e20f,
+                                     -1e30f,
+                                     std::ldexp(16367173.0f, 73),
+                                     std::numeric_limits<float>::max(),
+                                     -std::numeric_limits<float>::max()};
+  const long double table = float_to_quat_worst<true>(angles, ulps<float>(2));
+  const long double poly = float_to_quat_worst<false>(angles, ulps<float>(4));
+  std::cout << "[measured] float euler -> quat, table path " << static_cast<double>(table)
+            << " rad, float polynomials " << static_cast<double>(poly) << " rad\n";
+}

@@ -203,23 +203,22 @@ constexpr T component(const quat<T>& q, int i) noexcept {
   return i == 0 ? q.x : (i == 1 ? q.y : q.z);
 }
 
-/// The sines and cosines of a1/2, a2/2, a3/2, in the type the quaternion product is formed
-/// in: double for float angles (half_sincos_exact: no branch and no library call for any
-/// float, so a loop of conversions vectorizes; the product in double then rounds each
-/// component once), T otherwise.
-template <class T>
-struct half_angle_type {
-  using type = T;
-};
-template <>
-struct half_angle_type<float> {
-  using type = double;
-};
+/// The sines and cosines of a1/2, a2/2, a3/2, in the type C the quaternion product is
+/// formed in. With exact_table (float only), half_sincos_exact: no branch and no library
+/// call for any float, so a loop of conversions vectorizes; C is double, and the product in
+/// double rounds each component once (worst error 1.5 ε instead of 3.5 ε). Otherwise, one
+/// range check for the three angles, then the polynomials of T, and std::sin/cos beyond
+/// the range. exact_table is the default where the loop vectorizes: g++ targeting AVX-512
+/// (ORIENT_DETAIL_CALL_FREE). Elsewhere it would cost: in scalar code the table path, and
+/// even the double polynomials after the range check, take 1.8x the time of the float
+/// polynomials (to_quat(rpy) f32 at g++ -O2: 16.7 -> 30.7 ns, clang++ -O2 16.9 -> 29.3).
+template <class T, bool exact_table>
+using half_angle_t = std::conditional_t<std::is_same_v<T, float> && exact_table, double, T>;
 
-template <class T, class C = typename half_angle_type<T>::type>
+template <bool exact_table, class T, class C = half_angle_t<T, exact_table>>
 ORIENT_DETAIL_ALWAYS_INLINE void half_sincos3(T a1, T a2, T a3, sin_cos<C>& h1, sin_cos<C>& h2,
                                               sin_cos<C>& h3) noexcept {
-  if constexpr (std::is_same_v<T, float>) {
+  if constexpr (!std::is_same_v<C, T>) {
     h1 = half_sincos_exact(a1), h2 = half_sincos_exact(a2), h3 = half_sincos_exact(a3);
   } else {
     const T x1 = a1 * T(0.5), x2 = a2 * T(0.5), x3 = a3 * T(0.5);
@@ -239,14 +238,14 @@ ORIENT_DETAIL_ALWAYS_INLINE void half_sincos3(T a1, T a2, T a3, sin_cos<C>& h1, 
 /// q_K(a3) · q_J(a2) · q_I(a1): turns about the fixed axes I, then J, then K (I ≠ J ≠ K,
 /// K == I allowed), each basis quaternion [cos a/2, sin a/2 e]. 6 sin/cos and about 20
 /// multiplications, with no multiplication by a known zero.
-template <int I, int J, int K, class T>
+template <int I, int J, int K, class T, bool exact_table = ORIENT_DETAIL_CALL_FREE != 0>
 ORIENT_DETAIL_ALWAYS_INLINE quat<T> extrinsic_to_quat(T a1, T a2, T a3) noexcept {
   static_assert(I != J && J != K, "consecutive axes must differ");
-  using C = typename half_angle_type<T>::type;
+  using C = half_angle_t<T, exact_table>;
   constexpr int M = 3 - I - J;               // the axis not in {I, J}
   constexpr bool cyclic = J == (I + 1) % 3;  // (I, J, M) an even permutation
   sin_cos<C> h1, h2, h3;
-  half_sincos3(a1, a2, a3, h1, h2, h3);
+  half_sincos3<exact_table>(a1, a2, a3, h1, h2, h3);
   const C c1 = h1.c, s1 = h1.s, c2 = h2.c, s2 = h2.s, c3 = h3.c, s3 = h3.s;
   // p = q_J(a2) q_I(a1) = [c2 c1, c2 s1 e_I + c1 s2 e_J + s2 s1 (e_J × e_I)].
   C p[4];  // x, y, z, w

@@ -28,9 +28,9 @@
 #endif
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__) && !defined(__NO_MATH_ERRNO__)
-#define ORIENT_DETAIL_CALL_FREE_SQRT 1
+#define ORIENT_DETAIL_CALL_FREE 1
 #else
-#define ORIENT_DETAIL_CALL_FREE_SQRT 0
+#define ORIENT_DETAIL_CALL_FREE 0
 #endif
 
 namespace orient {
@@ -164,13 +164,13 @@ ORIENT_DETAIL_ALWAYS_INLINE T sqrt_call_free(T x) noexcept {
 }
 
 /// √x for x ≥ 0 (or NaN): sqrt_call_free where that lets the caller's loop vectorize, which
-/// is g++ targeting AVX-512 (ORIENT_DETAIL_CALL_FREE_SQRT); g++ 12 -O3 -march=x86-64-v3
+/// is g++ targeting AVX-512 (ORIENT_DETAIL_CALL_FREE); g++ 12 -O3 -march=x86-64-v3
 /// still finds "control flow" in such a loop, and in scalar code the iteration is slower
 /// than the sqrt instruction (to_rpy at g++ -O2: 1.1 -> 1.6 of GLM's time in double).
 /// Elsewhere, with -fno-math-errno, and for long double: std::sqrt.
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE T sqrt_nonneg(T x) noexcept {
-  if constexpr (has_trig_poly<T> && ORIENT_DETAIL_CALL_FREE_SQRT) {
+  if constexpr (has_trig_poly<T> && ORIENT_DETAIL_CALL_FREE) {
     return sqrt_call_free(x);
   } else {
     return std::sqrt(x);
