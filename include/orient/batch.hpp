@@ -874,6 +874,18 @@ ORIENT_DETAIL_AVX2 void slerp_aos_simd(const quat<T>* a, const quat<T>* b, const
                                        std::size_t t_step, quat<T>* out, std::size_t n) noexcept {
   constexpr std::size_t L = V::n;
   std::size_t i = 0;
+  // Two vectors per step: their two long dependency chains (sqrt, division, polynomials)
+  // interleave, which the core cannot do as well across loop iterations.
+  for (; i + 2 * L <= n; i += 2 * L) {
+    const V t0 = t_step ? load(t + i, V{}) : splat(*t, V{});
+    const V t1 = t_step ? load(t + i + L, V{}) : t0;
+    if (K::unit_t_only && !(all_unit_interval(t0) && all_unit_interval(t1))) break;
+    const v4<V> a0 = load_aos(a + i, V{}), b0 = load_aos(b + i, V{});
+    const v4<V> a1 = load_aos(a + i + L, V{}), b1 = load_aos(b + i + L, V{});
+    const v4<V> r0 = lane_kernel<K>::template lanes<T>(a0, b0, t0);
+    const v4<V> r1 = lane_kernel<K>::template lanes<T>(a1, b1, t1);
+    store_aos(out + i, r0), store_aos(out + i + L, r1);
+  }
   for (; i + L <= n; i += L) {
     const V tv = t_step ? load(t + i, V{}) : splat(*t, V{});
     if (!K::unit_t_only || all_unit_interval(tv)) {
@@ -905,6 +917,24 @@ ORIENT_DETAIL_AVX2 void slerp_soa_simd(const T* const a[4], const T* const b[4],
                                        std::size_t t_step, T* const o[4], std::size_t n) noexcept {
   constexpr std::size_t L = V::n;
   std::size_t i = 0;
+  for (; i + 2 * L <= n; i += 2 * L) {  // two vectors per step, as for AoS
+    const V t0 = t_step ? load(t + i, V{}) : splat(*t, V{});
+    const V t1 = t_step ? load(t + i + L, V{}) : t0;
+    if (K::unit_t_only && !(all_unit_interval(t0) && all_unit_interval(t1))) break;
+    const std::size_t j = i + L;
+    const v4<V> a0{load(a[0] + i, V{}), load(a[1] + i, V{}), load(a[2] + i, V{}),
+                   load(a[3] + i, V{})};
+    const v4<V> b0{load(b[0] + i, V{}), load(b[1] + i, V{}), load(b[2] + i, V{}),
+                   load(b[3] + i, V{})};
+    const v4<V> a1{load(a[0] + j, V{}), load(a[1] + j, V{}), load(a[2] + j, V{}),
+                   load(a[3] + j, V{})};
+    const v4<V> b1{load(b[0] + j, V{}), load(b[1] + j, V{}), load(b[2] + j, V{}),
+                   load(b[3] + j, V{})};
+    const v4<V> r0 = lane_kernel<K>::template lanes<T>(a0, b0, t0);
+    const v4<V> r1 = lane_kernel<K>::template lanes<T>(a1, b1, t1);
+    store(o[0] + i, r0.x), store(o[1] + i, r0.y), store(o[2] + i, r0.z), store(o[3] + i, r0.w);
+    store(o[0] + j, r1.x), store(o[1] + j, r1.y), store(o[2] + j, r1.z), store(o[3] + j, r1.w);
+  }
   for (; i + L <= n; i += L) {
     const V tv = t_step ? load(t + i, V{}) : splat(*t, V{});
     if (!K::unit_t_only || all_unit_interval(tv)) {
