@@ -13,6 +13,13 @@
 /// grid up to the reduction limit and next to every multiple of π/2 there): atan2 1.42 ε
 /// (float) and 1.47 ε (double) relative to the result; sin and cos 0.70 ε and 0.84 ε
 /// absolute. The tests hold them to 2 ε and 1.5 ε.
+///
+/// For loops that g++ vectorizes (g++ with AVX-512: ORIENT_DETAIL_CALL_FREE) two more
+/// kernels with no branch and no library call: half_sincos_exact, sin and cos of x/2 in
+/// double for every float x (a table Payne-Hanek reduction, exact for every finite float;
+/// 0.88 ε of double, absolute), and sqrt_call_free (0.5 ε float, 0.75 ε double, relative).
+/// The tests hold them to 1 ε of double and 0.501 ε / 1 ε. Where the loop would not
+/// vectorize they are slower than the plain code, so the plain code is used there.
 
 #include <cmath>
 #include <cstddef>
@@ -27,7 +34,8 @@
 #define ORIENT_DETAIL_ALWAYS_INLINE inline
 #endif
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__) && !defined(__NO_MATH_ERRNO__)
+// g++ targeting AVX-512: where a loop of the call-free kernels below vectorizes.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__)
 #define ORIENT_DETAIL_CALL_FREE 1
 #else
 #define ORIENT_DETAIL_CALL_FREE 0
@@ -170,7 +178,12 @@ ORIENT_DETAIL_ALWAYS_INLINE T sqrt_call_free(T x) noexcept {
 /// Elsewhere, with -fno-math-errno, and for long double: std::sqrt.
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE T sqrt_nonneg(T x) noexcept {
-  if constexpr (has_trig_poly<T> && ORIENT_DETAIL_CALL_FREE) {
+#if defined(__NO_MATH_ERRNO__)
+  constexpr bool call_free = false;  // std::sqrt is then the instruction alone
+#else
+  constexpr bool call_free = ORIENT_DETAIL_CALL_FREE != 0;
+#endif
+  if constexpr (has_trig_poly<T> && call_free) {
     return sqrt_call_free(x);
   } else {
     return std::sqrt(x);
