@@ -224,9 +224,13 @@ quat<T> normalize_slow_checked(const quat<T>& q) noexcept {
 template <class T>
 ORIENT_DETAIL_SQRT_INLINE quat<T> normalize(const quat<T>& q) noexcept {
   const T n2 = norm_sq(q);
-  // One division per component: one rounding (q * (1/|q|) has two), and no more
-  // instructions than the reciprocal and four multiplies.
-  if (detail::is_normal_length_sq(n2)) return q / detail::sqrt_positive(n2);
+  // float: one division of all four lanes (one rounding; no more instructions than the
+  // reciprocal and the multiplies). double: the reciprocal, since four double quotients
+  // take the divider twice as long as one (measured 1.26x GLM's time at -O2).
+  if (detail::is_normal_length_sq(n2)) {
+    if constexpr (std::is_same_v<T, float>) return q / detail::sqrt_positive(n2);
+    return q * (T(1) / detail::sqrt_positive(n2));
+  }
   return detail::normalize_slow_checked(q);
 }
 
