@@ -789,6 +789,16 @@ inline void store_aos(quat<double>* p, const v4<f64x8>& q) noexcept {
 }
 #endif  // ORIENT_DETAIL_HAS_AVX512_PATH
 
+/// Four SoA arrays (x, y, z, w) at element i to lanes, and back.
+template <class V, class T>
+ORIENT_DETAIL_AVX2 inline v4<V> load_soa(const T* const p[4], std::size_t i, V) noexcept {
+  return {load(p[0] + i, V{}), load(p[1] + i, V{}), load(p[2] + i, V{}), load(p[3] + i, V{})};
+}
+template <class V, class T>
+ORIENT_DETAIL_AVX2 inline void store_soa(T* const p[4], std::size_t i, const v4<V>& q) noexcept {
+  store(p[0] + i, q.x), store(p[1] + i, q.y), store(p[2] + i, q.z), store(p[3] + i, q.w);
+}
+
 // ---- SIMD loops, for any lane type V (AVX2, and AVX-512 when the build targets it). Tails (n mod
 // lanes) go through a small padded buffer, so every element gets the same lane arithmetic wherever
 // it sits in the array. ----
@@ -799,9 +809,18 @@ ORIENT_DETAIL_AVX2 void rotate1_soa_simd(const quat<T>& q, const T* x, const T* 
   constexpr std::size_t L = V::n;
   const v4<V> qq = splat_quat<V>(q);
   std::size_t i = 0;
-  for (; i + L <= n; i += L) {
-    const v3<V> r = rotate_lanes(qq, v3<V>{load(x + i, V{}), load(y + i, V{}), load(z + i, V{})});
+  if (n >= L) {  // the next block loaded before this one is stored (see rotate_soa_simd)
+    v3<V> v{load(x, V{}), load(y, V{}), load(z, V{})};
+    for (; i + 2 * L <= n; i += L) {
+      const std::size_t j = i + L;
+      const v3<V> vn{load(x + j, V{}), load(y + j, V{}), load(z + j, V{})};
+      const v3<V> r = rotate_lanes(qq, v);
+      store(ox + i, r.x), store(oy + i, r.y), store(oz + i, r.z);
+      v = vn;
+    }
+    const v3<V> r = rotate_lanes(qq, v);
     store(ox + i, r.x), store(oy + i, r.y), store(oz + i, r.z);
+    i += L;
   }
   if (i == n) return;
   T bx[L] = {}, by[L] = {}, bz[L] = {};
@@ -820,11 +839,23 @@ ORIENT_DETAIL_AVX2 void rotate_soa_simd(const T* qx, const T* qy, const T* qz, c
                                         std::size_t n) noexcept {
   constexpr std::size_t L = V::n;
   std::size_t i = 0;
-  for (; i + L <= n; i += L) {
-    const v3<V> r = rotate_lanes(
-        v4<V>{load(qx + i, V{}), load(qy + i, V{}), load(qz + i, V{}), load(qw + i, V{})},
-        v3<V>{load(x + i, V{}), load(y + i, V{}), load(z + i, V{})});
+  // The next block is loaded before this one is stored: seven input and three output
+  // arrays of the same size often sit a multiple of 4 KiB apart, and a load right after a
+  // store to the same address bits below 4 KiB waits for it (4K aliasing).
+  if (n >= L) {
+    v4<V> q{load(qx, V{}), load(qy, V{}), load(qz, V{}), load(qw, V{})};
+    v3<V> v{load(x, V{}), load(y, V{}), load(z, V{})};
+    for (; i + 2 * L <= n; i += L) {
+      const std::size_t j = i + L;
+      const v4<V> qn{load(qx + j, V{}), load(qy + j, V{}), load(qz + j, V{}), load(qw + j, V{})};
+      const v3<V> vn{load(x + j, V{}), load(y + j, V{}), load(z + j, V{})};
+      const v3<V> r = rotate_lanes(q, v);
+      store(ox + i, r.x), store(oy + i, r.y), store(oz + i, r.z);
+      q = qn, v = vn;
+    }
+    const v3<V> r = rotate_lanes(q, v);
     store(ox + i, r.x), store(oy + i, r.y), store(oz + i, r.z);
+    i += L;
   }
   for (; i < n; ++i) {  // tail: the same fused formula, one lane at a time
     T b[7][L] = {};
@@ -917,23 +948,17 @@ ORIENT_DETAIL_AVX2 void slerp_soa_simd(const T* const a[4], const T* const b[4],
                                        std::size_t t_step, T* const o[4], std::size_t n) noexcept {
   constexpr std::size_t L = V::n;
   std::size_t i = 0;
-  for (; i + 2 * L <= n; i += 2 * L) {  // two vectors per step, as for AoS
+  // Two vectors per step, as for AoS. (Loading the next two before storing these, as the
+  // rotate loops do against 4K aliasing, measured slower here: registers spill.)
+  for (; i + 2 * L <= n; i += 2 * L) {
     const V t0 = t_step ? load(t + i, V{}) : splat(*t, V{});
     const V t1 = t_step ? load(t + i + L, V{}) : t0;
     if (K::unit_t_only && !(all_unit_interval(t0) && all_unit_interval(t1))) break;
-    const std::size_t j = i + L;
-    const v4<V> a0{load(a[0] + i, V{}), load(a[1] + i, V{}), load(a[2] + i, V{}),
-                   load(a[3] + i, V{})};
-    const v4<V> b0{load(b[0] + i, V{}), load(b[1] + i, V{}), load(b[2] + i, V{}),
-                   load(b[3] + i, V{})};
-    const v4<V> a1{load(a[0] + j, V{}), load(a[1] + j, V{}), load(a[2] + j, V{}),
-                   load(a[3] + j, V{})};
-    const v4<V> b1{load(b[0] + j, V{}), load(b[1] + j, V{}), load(b[2] + j, V{}),
-                   load(b[3] + j, V{})};
+    const v4<V> a0 = load_soa(a, i, V{}), b0 = load_soa(b, i, V{});
+    const v4<V> a1 = load_soa(a, i + L, V{}), b1 = load_soa(b, i + L, V{});
     const v4<V> r0 = lane_kernel<K>::template lanes<T>(a0, b0, t0);
     const v4<V> r1 = lane_kernel<K>::template lanes<T>(a1, b1, t1);
-    store(o[0] + i, r0.x), store(o[1] + i, r0.y), store(o[2] + i, r0.z), store(o[3] + i, r0.w);
-    store(o[0] + j, r1.x), store(o[1] + j, r1.y), store(o[2] + j, r1.z), store(o[3] + j, r1.w);
+    store_soa(o, i, r0), store_soa(o, i + L, r1);
   }
   for (; i + L <= n; i += L) {
     const V tv = t_step ? load(t + i, V{}) : splat(*t, V{});
