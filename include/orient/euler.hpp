@@ -228,10 +228,12 @@ ORIENT_DETAIL_ALWAYS_INLINE void half_sincos3(T a1, T a2, T a3, sin_cos<C>& h1, 
     if constexpr (has_trig_poly<T>) {
       if (in_reduce_range(std::fabs(x1) + std::fabs(x2) + std::fabs(x3))) {
         h1 = sincos_reduced(x1), h2 = sincos_reduced(x2), h3 = sincos_reduced(x3);
-        return;
+      } else {
+        h1 = sincos(x1), h2 = sincos(x2), h3 = sincos(x3);
       }
+    } else {
+      h1 = sincos(x1), h2 = sincos(x2), h3 = sincos(x3);
     }
-    h1 = sincos(x1), h2 = sincos(x2), h3 = sincos(x3);
   }
 }
 
@@ -248,20 +250,24 @@ ORIENT_DETAIL_ALWAYS_INLINE quat<T> extrinsic_to_quat(T a1, T a2, T a3) noexcept
   half_sincos3<exact_table>(a1, a2, a3, h1, h2, h3);
   const C c1 = h1.c, s1 = h1.s, c2 = h2.c, s2 = h2.s, c3 = h3.c, s3 = h3.s;
   // p = q_J(a2) q_I(a1) = [c2 c1, c2 s1 e_I + c1 s2 e_J + s2 s1 (e_J × e_I)].
-  C p[4];  // x, y, z, w
-  p[3] = c2 * c1;
-  p[I] = c2 * s1;
-  p[J] = c1 * s2;
-  p[M] = cyclic ? -(s2 * s1) : s2 * s1;
+  quat<C> p;
+  p.w = c2 * c1;
+  component(p, I) = c2 * s1;
+  component(p, J) = c1 * s2;
+  component(p, M) = cyclic ? -(s2 * s1) : s2 * s1;
   // q = [c3, s3 e_K] p: w = c3 pw − s3 p_K, v = c3 pv + s3 pw e_K + s3 e_K × pv.
   constexpr int K1 = (K + 1) % 3, K2 = (K + 2) % 3;
-  C q[4];
-  q[3] = c3 * p[3] - s3 * p[K];
-  q[K] = c3 * p[K] + s3 * p[3];
-  q[K1] = c3 * p[K1] - s3 * p[K2];
-  q[K2] = c3 * p[K2] + s3 * p[K1];
-  return quat<T>::from_xyzw(static_cast<T>(q[0]), static_cast<T>(q[1]), static_cast<T>(q[2]),
-                            static_cast<T>(q[3]));
+  quat<C> q;
+  q.w = c3 * p.w - s3 * component(p, K);
+  component(q, K) = c3 * component(p, K) + s3 * p.w;
+  component(q, K1) = c3 * component(p, K1) - s3 * component(p, K2);
+  component(q, K2) = c3 * component(p, K2) + s3 * component(p, K1);
+  if constexpr (std::is_same_v<C, T>) {
+    return q;
+  } else {
+    return quat<T>::from_xyzw(static_cast<T>(q.x), static_cast<T>(q.y), static_cast<T>(q.z),
+                              static_cast<T>(q.w));
+  }
 }
 
 /// Where a to_euler result sits relative to gimbal lock.
