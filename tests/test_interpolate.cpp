@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cerrno>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -204,6 +205,28 @@ TYPED_TEST(Interpolate, SlerpExtrapolatesAlongTheSameGreatCircle) {
     const quat<T> s = orient::slerp(p.a, p.b, t);
     ASSERT_LE(orient_test::norm_error(s), 4 * tol<T>::unit);
     ASSERT_TRUE(orient_test::same_rotation(s, p.a * orient::pow(d, t), 4 * tol<T>::route)) << t;
+  }
+}
+
+TYPED_TEST(Interpolate, SlerpInfiniteOrHugeTGivesNaNWithoutErrno) {
+  using T = TypeParam;
+  const T inf = std::numeric_limits<T>::infinity();
+  const quat<T> a = orient::angle_axis(T(0.5), orient::vec3<T>{T(0), T(1), T(0)});
+  const quat<T> b = orient::angle_axis(T(-1.2), orient::vec3<T>{T(1), T(0), T(0)});
+  errno = 0;
+  for (const T t : {inf, -inf}) {
+    EXPECT_TRUE(all_nan(orient::slerp(a, b, t))) << t;
+    EXPECT_TRUE(all_nan(orient::slerp(a, a, t))) << t;
+  }
+  if constexpr (!std::is_same_v<T, long double>) {
+    // double: beyond max/4, tθ could overflow; the weights are NaN, no sine is called.
+    if constexpr (std::is_same_v<T, double>) {
+      EXPECT_TRUE(all_nan(orient::slerp(a, b, std::numeric_limits<T>::max())));
+    }
+    EXPECT_EQ(errno, 0);
+    // Large finite t within range still extrapolates to a unit quaternion.
+    const quat<T> s = orient::slerp(a, b, T(100));
+    EXPECT_LE(orient_test::norm_error(s), 4 * tol<T>::unit);
   }
 }
 

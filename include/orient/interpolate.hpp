@@ -114,6 +114,22 @@ weights<C> slerp_weights_any(C theta, C t) noexcept {
   return {s * sinc_any(s * theta) / k, t * sinc_any(t * theta) / k};
 }
 
+/// slerp_weights_any out of the caller's loop, for t outside [0, 1] or NaN: x is θ² when
+/// squared is set (the float kernel), else θ ∈ [0, π/2]. A t that is not finite or so large
+/// (|t| > max/4) that tθ would overflow to infinity gives NaN weights, as before, but
+/// without a libm call: every sine called then has a finite argument (no errno), so the
+/// function has no side effect and is declared const, and the caller's loop need not
+/// reload its pointers around it.
+template <class C, bool squared>
+ORIENT_DETAIL_NOINLINE ORIENT_DETAIL_CONST weights<C> slerp_weights_outside(C x, C t) noexcept {
+  if (!(std::fabs(t) <= std::numeric_limits<C>::max() / C(4))) {
+    const C nan = std::numeric_limits<C>::quiet_NaN();
+    return {nan, nan};
+  }
+  if constexpr (squared) x = std::sqrt(x);  // x ≥ 0 or NaN: no errno
+  return slerp_weights_any(x, t);
+}
+
 /// The weights (w0, w1) of slerp along the great circle from a to b, c = dot(a, b) ∈ [0, 1]:
 /// w0 = sin((1−t)θ)/sin θ, w1 = sin(tθ)/sin θ, written with sinc so that θ → 0 needs no
 /// branch: w0 = (1−t)·sinc((1−t)θ)/sinc θ. θ = acos(c) ∈ [0, π/2] is ill-conditioned near
@@ -131,7 +147,7 @@ ORIENT_DETAIL_ALWAYS_INLINE weights<C> slerp_weights(C c, C t) noexcept {
     if constexpr (ff) {
       // Only θ² is needed: ua = (1−t)²θ², ub = t²θ², uk = θ².
       const C uk = acos_sq_f(c);
-      if (!(t >= C(0) && t <= C(1))) return slerp_weights_any(std::sqrt(uk), t);
+      if (!(t >= C(0) && t <= C(1))) return slerp_weights_outside<C, true>(uk, t);
       // The two weights as two lanes of the same code: compilers pack them into one
       // SSE2 register (measured 10-25% faster than two separate expressions).
       const C st[2] = {C(1) - t, t};
@@ -145,7 +161,7 @@ ORIENT_DETAIL_ALWAYS_INLINE weights<C> slerp_weights(C c, C t) noexcept {
       return {ab[0] * r, ab[1] * r};
     } else {
       const C theta = std::acos(c > C(1) ? C(1) : c);
-      if (!(t >= C(0) && t <= C(1))) return slerp_weights_any(theta, t);
+      if (!(t >= C(0) && t <= C(1))) return slerp_weights_outside<C, false>(theta, t);
       const C s = C(1) - t;
       const C xa = s * theta, xb = t * theta, ua = xa * xa, ub = xb * xb, uk = theta * theta;
       // sinc = 1 + u·Q(u), and s·sinc is summed as s + s·u·Q: one rounding fewer.
