@@ -4,6 +4,7 @@
 //   .batch_scalar  pointer + count, batch_path::scalar forced (the portable fallback)
 //   slerp.fast_batch_*  the batch slerp_fast, the same three ways; like slerp.fast, compared
 //                       with GLM's (accurate) slerp, the thing it replaces
+// (automatic = AVX2 chosen at run time, or AVX-512 when the build targets it)
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>

@@ -10,12 +10,15 @@
 /// have) and a structure-of-arrays one (vec3_soa, quat_soa: one array per component, the
 /// layout that SIMD lanes load directly and the faster of the two).
 ///
-/// Paths: a portable scalar loop, and on x86-64 (g++ and clang++) an AVX2 + FMA kernel,
-/// 8 float or 4 double lanes, chosen at run time (__builtin_cpu_supports) when the build
-/// does not already target AVX2. batch_path::scalar forces the portable loop. Results of
-/// the paths differ only by rounding: rotate by FMA contraction (a few ulps of |v|), slerp
-/// within its documented bound below. No alignment is assumed; out may be the same array as
-/// the input it replaces (in == out), other overlaps are not allowed. n = 0 does nothing.
+/// Paths: a portable scalar loop; on x86-64 (g++ and clang++) an AVX2 + FMA kernel, 8 float
+/// or 4 double lanes, chosen at run time (__builtin_cpu_supports) when the build does not
+/// already target AVX2; and, when the build itself targets AVX-512 (__AVX512F__, e.g.
+/// -march=native on a CPU that has it), the same kernels on 16 float or 8 double lanes.
+/// batch_path::scalar forces the portable loop, batch_path::avx2 the 256-bit kernels.
+/// Results of the paths differ only by rounding: rotate by FMA contraction (a few ulps of
+/// |v|), slerp and slerp_fast within their documented bounds below. No alignment is assumed; out
+/// may be the same array as the input it replaces (in == out), other overlaps are not allowed. n =
+/// 0 does nothing.
 ///
 /// Conventions are those of quat.hpp and interpolate.hpp: rotate assumes unit quaternions
 /// (a non-unit q scales the result by |q|²); slerp negates b when dot(a, b) < 0 (strictly),
@@ -1070,10 +1073,9 @@ void slerp_aos(const quat<T>* a, const quat<T>* b, const T* t, std::size_t t_ste
 
 /// out[i] = slerp(a[i], b[i], t) for i < n (shortest arc, unit inputs).
 /// Worst rotation-angle error against a long-double reference (bench/accuracy.cpp, 10⁶
-/// pairs: random, nearly equal, nearly opposite; t in [0, 1]): AVX2 path float 3.6e-7 rad,
-/// double 5.9e-16 rad (GLM's slerp on the same pairs: 3.8e-7 and 6.5e-16); the scalar
-/// path is orient::slerp (float 2.0e-7, double 5.6e-16). Lanes with t outside [0, 1]
-/// use orient::slerp too.
+/// pairs: random, nearly equal, nearly opposite; t in [0, 1]): AVX2 and AVX-512 lanes float 3.6e-7
+/// rad, double 5.9e-16 rad (GLM's slerp on the same pairs: 3.8e-7 and 6.5e-16); the scalar path is
+/// orient::slerp (float 2.0e-7, double 5.6e-16). Lanes with t outside [0, 1] use orient::slerp too.
 template <class T>
 void slerp(const quat<T>* a, const quat<T>* b, detail::non_deduced_t<T> t, quat<T>* out,
            std::size_t n, batch_path path = batch_path::automatic) noexcept {
@@ -1091,9 +1093,11 @@ void slerp(const quat<T>* a, const quat<T>* b, const T* t, quat<T>* out, std::si
 /// no division, no sqrt) on many pairs. The scalar path is orient::slerp_fast itself, bit
 /// for bit; the SIMD lanes evaluate the same formula with the same polynomials, by Horner's
 /// rule with FMA (detail::batch::slerp_fast_lanes). Worst rotation-angle error against a
-/// long-double reference: FAST_ERR; AVX2 lanes against orient::slerp_fast: FAST_VS_SCALAR. Unit
-/// inputs, t in [0, 1] (outside it the error grows fast, as for slerp_fast). t = 0 and t = 1 give a
-/// and ±b to within an ulp; a == ±b gives a. NaN in, NaN out.
+/// long-double reference over 10⁶ pairs (random, nearly equal, nearly opposite; t in
+/// [0, 1]), AVX2 and AVX-512 lanes: float 3.5e-7 rad, double 1.7e-10 rad (slerp_fast's
+/// polynomials); against orient::slerp_fast itself: float 3.9e-7, double 6.9e-16. Unit
+/// inputs, t in [0, 1] (outside it the error grows fast, as for slerp_fast). t = 0 and
+/// t = 1 give a and ±b to within an ulp; a == ±b gives a. NaN in, NaN out.
 template <class T>
 void slerp_fast(const quat<T>* a, const quat<T>* b, detail::non_deduced_t<T> t, quat<T>* out,
                 std::size_t n, batch_path path = batch_path::automatic) noexcept {
