@@ -52,9 +52,10 @@ constexpr mat4<T> rigid(const quat<T>& q, vec3<T> translation) noexcept {
 /// difference. The choice is made with selects, not branches (random input does not
 /// stall the pipeline). The largest of |w|, |x|, |y|, |z| comes out positive, as in GLM's
 /// quat_cast. m must be a rotation (nothing is checked; see try_to_quat); the result is
-/// unit and within a few ε of the exact quaternion. NaN in, NaN out.
+/// unit and within a few ε of the exact quaternion. NaN in, NaN out. Always inlined (g++
+/// otherwise keeps the float one out of line, a call per matrix in a loop).
 template <class T>
-quat<T> to_quat(const mat3<T>& m) noexcept {
+ORIENT_DETAIL_SQRT_INLINE quat<T> to_quat(const mat3<T>& m) noexcept {
   const T m00 = m.c[0].x, m10 = m.c[0].y, m20 = m.c[0].z;
   const T m01 = m.c[1].x, m11 = m.c[1].y, m21 = m.c[1].z;
   const T m02 = m.c[2].x, m12 = m.c[2].y, m22 = m.c[2].z;
@@ -69,8 +70,13 @@ quat<T> to_quat(const mat3<T>& m) noexcept {
   const T t01 = w_over_x ? tw : tx, t23 = y_over_z ? ty : tz;
   const bool low = t01 >= t23;
   const T t = low ? t01 : t23;
-  const T s = T(0.5) / std::sqrt(t + T(1));  // 1 / (4 · largest component)
-  const T big = t + T(1);                    // 4 · largest²
+  // 1 / (4 · largest component). The four candidates sum to 0 for any matrix (each m_ii
+  // appears twice with + and twice with −), so t ≥ 0 up to rounding: t + 1 ≥ 1 − tiny for
+  // a rotation. The square-root instruction alone (sqrt_positive) gives std::sqrt's value
+  // for every argument (NaN for a negative one, which only a far-from-rotation matrix with
+  // huge entries can produce), without the compare and errno call beside it.
+  const T s = T(0.5) / detail::sqrt_positive(t + T(1));
+  const T big = t + T(1);  // 4 · largest²
   const T w = low ? (w_over_x ? big : wx) : (y_over_z ? wy : wz);
   const T x = low ? (w_over_x ? wx : big) : (y_over_z ? xy : xz);
   const T y = low ? (w_over_x ? wy : xy) : (y_over_z ? big : yz);
