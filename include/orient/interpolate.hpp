@@ -162,12 +162,17 @@ ORIENT_DETAIL_ALWAYS_INLINE weights<C> slerp_weights(C c, C t) noexcept {
     } else {
       const C theta = std::acos(c > C(1) ? C(1) : c);
       if (!(t >= C(0) && t <= C(1))) return slerp_weights_outside<C, false>(theta, t);
-      const C s = C(1) - t;
-      const C xa = s * theta, xb = t * theta, ua = xa * xa, ub = xb * xb, uk = theta * theta;
-      // sinc = 1 + u·Q(u), and s·sinc is summed as s + s·u·Q: one rounding fewer.
-      const C a = s + s * ua * sinc_q<C, ff>(ua), b = t + t * ub * sinc_q<C, ff>(ub);
+      // As two lanes of the same code (packed by the compiler, as in the float kernel).
+      const C st[2] = {C(1) - t, t};
+      C ab[2];
+      for (int i = 0; i < 2; ++i) {
+        const C x = st[i] * theta, u = x * x;
+        // sinc = 1 + u·Q(u), and s·sinc is summed as s + s·u·Q: one rounding fewer.
+        ab[i] = st[i] + st[i] * u * sinc_q<C, ff>(u);
+      }
+      const C uk = theta * theta;
       const C k = C(1) + uk * sinc_q<C, ff>(uk);
-      return {a / k, b / k};
+      return {ab[0] / k, ab[1] / k};
     }
   }
 }
