@@ -165,7 +165,7 @@ void report(std::size_t n) {
     }
     row("batch rotate, scalar path", ty, m, w1);
     row("batch rotate, avx2 path", ty, m, w2,
-        orient::active_batch_path() == orient::batch_path::avx2 ? "" : "(no AVX2: scalar)");
+        orient::active_batch_path() != orient::batch_path::scalar ? "" : "(no AVX2: scalar)");
   }
   {  // q * q
     worst w;
@@ -194,12 +194,18 @@ void report(std::size_t n) {
     }
     A[i] = r.round(a), B[i] = r.round(b), t[i] = T(r.uniform(0, 1));
   }
-  std::vector<quat<T>> bs(n), ba(n);
+  std::vector<quat<T>> bs(n), ba(n), bz(n), bf(n);
   orient::slerp(A.data(), B.data(), t.data(), bs.data(), n, orient::batch_path::scalar);
   orient::slerp(A.data(), B.data(), t.data(), ba.data(), n, orient::batch_path::avx2);
+  // the path this build picks by itself (avx512 when the build targets AVX-512)
+  const orient::batch_path active = orient::active_batch_path();
+  const bool wide = active == orient::batch_path::avx512;
+  orient::slerp(A.data(), B.data(), t.data(), bz.data(), n, active);
+  orient::slerp_fast(A.data(), B.data(), t.data(), bf.data(), n, active);
+  const std::string active_name = orient::batch_path_name(active);
   const char* cls[3] = {"random", "nearly equal", "nearly opposite"};
   for (int c = 0; c < 3; ++c) {
-    worst ws, wbs, wba, wf, wn;
+    worst ws, wbs, wba, wbz, wbf, wf, wn;
     std::size_t count = 0;
     for (std::size_t i = static_cast<std::size_t>(c); i < n; i += 3, ++count) {
       const ql ref = ref_slerp(widen(A[i]), widen(B[i]), t[i]);
@@ -207,6 +213,8 @@ void report(std::size_t n) {
       ws.g(rot_err(widen(glm::slerp(to_glm(A[i]), to_glm(B[i]), t[i])), ref));
       wbs.o(rot_err(widen(bs[i]), ref));
       wba.o(rot_err(widen(ba[i]), ref));
+      wbz.o(rot_err(widen(bz[i]), ref));
+      wbf.o(rot_err(widen(bf[i]), ref));
       if constexpr (has_slerp_fast<quat<T>>::value) {
         wf.o(rot_err(widen(slerp_fast(A[i], B[i], t[i])), ref));
         wf.g(rot_err(widen(glm::slerp(to_glm(A[i]), to_glm(B[i]), t[i])), ref));
@@ -220,7 +228,11 @@ void report(std::size_t n) {
     const std::string suffix = std::string(", ") + cls[c];
     row(("slerp" + suffix).c_str(), ty, count, ws);
     row(("batch slerp, scalar path" + suffix).c_str(), ty, count, wbs, "GLM column: -");
-    row(("batch slerp, avx2 path" + suffix).c_str(), ty, count, wba);
+    row(("batch slerp, avx2 path" + suffix).c_str(), ty, count, wba,
+        active != orient::batch_path::scalar ? "" : "(no AVX2: scalar)");
+    if (wide) row(("batch slerp, avx512 path" + suffix).c_str(), ty, count, wbz);
+    row(("batch slerp_fast, " + active_name + " path" + suffix).c_str(), ty, count, wbf,
+        "GLM column: -");
     if constexpr (has_slerp_fast<quat<T>>::value) {
       row(("slerp_fast" + suffix).c_str(), ty, count, wf, "GLM column: GLM's slerp");
     }
