@@ -274,14 +274,6 @@ quat<T> nlerp(const quat<T>& q0, const quat<T>& q1, detail::non_deduced_t<T> t) 
 }
 
 namespace detail {
-/// Eberly's series sin(tθ)/sin θ = t·(1 + b_1(1 + b_2(1 + ... (1 + b_n)))) with x = cos θ,
-/// b_i = (u_i t² − v_i)(x − 1), u_i = 1/(i(2i + 1)), v_i = i/(2i + 1) (D. Eberly, "A fast
-/// and accurate algorithm for computing SLERP", 2011), cut after n = 13 terms, the last one
-/// scaled by 1 + μ, μ = 0.905276914272492: truncation error 2.4e-7 rad. It was
-/// slerp_fast's earlier formula (one dependent chain of 13 multiply-adds per weight);
-/// slerp_fast_table keeps its coefficients u, v for batch.hpp's lane kernel.
-inline constexpr int slerp_fast_terms = 13;
-inline constexpr long double slerp_fast_mu = 0.905276914272492L;
 
 /// c[0] + c[1]x + ... + c[N−1]x^(N−1) in Estrin's form: the powers x², x⁴, x⁸ and the pairs
 /// c[2i] + c[2i+1]x are independent, so the dependency chain is about log2(N) multiply-adds
@@ -322,20 +314,13 @@ ORIENT_DETAIL_ALWAYS_INLINE constexpr T estrin(const T* c, T x) noexcept {
 /// - r: θ/sin θ as a polynomial in u = θ² ∈ [0, (π/2)²]: degree 3 (1.1e-4) / 7 (2.8e-9). It
 ///   is only the first guess of the common scale, which one Newton step then makes exact
 ///   (the error squares: < 2e-8 / 1e-17).
-/// Arrays of the largest size; ng, ns, nr say how many coefficients are used. u and v are
-/// Eberly's series above (u[1..n], v[1..n]).
+/// Arrays of the largest size; ng, ns, nr say how many coefficients are used.
 template <class T>
 struct slerp_fast_table {
   static constexpr bool low = std::is_same_v<T, float>;
   static constexpr int ng = low ? 7 : 10, ns = low ? 5 : 7, nr = low ? 4 : 8;
   T g[10], s[7], r[8];
-  T u[slerp_fast_terms + 1], v[slerp_fast_terms + 1];
-  constexpr slerp_fast_table() noexcept : g(), s(), r(), u(), v() {
-    for (int i = 1; i <= slerp_fast_terms; ++i) {
-      const long double m = i == slerp_fast_terms ? 1.0L + slerp_fast_mu : 1.0L;
-      u[i] = static_cast<T>(m / (i * (2.0L * i + 1.0L)));
-      v[i] = static_cast<T>(m * i / (2.0L * i + 1.0L));
-    }
+  constexpr slerp_fast_table() noexcept : g(), s(), r() {
     constexpr long double g_f[7] = {2.000000467348327081243e+00L, 3.332877356101396205783e-01L,
                                     8.960194344185228094882e-02L, 2.448333232831942671605e-02L,
                                     2.095220314855835470490e-02L, -9.911566464012382710356e-03L,
