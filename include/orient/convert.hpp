@@ -55,7 +55,7 @@ constexpr mat4<T> rigid(const quat<T>& q, vec3<T> translation) noexcept {
 /// unit and within a few ε of the exact quaternion. NaN in, NaN out. Always inlined (g++
 /// otherwise keeps the float one out of line, a call per matrix in a loop).
 template <class T>
-ORIENT_DETAIL_SQRT_INLINE quat<T> to_quat(const mat3<T>& m) noexcept {
+ORIENT_DETAIL_ALWAYS_INLINE quat<T> to_quat(const mat3<T>& m) noexcept {
   const T m00 = m.c[0].x, m10 = m.c[0].y, m20 = m.c[0].z;
   const T m01 = m.c[1].x, m11 = m.c[1].y, m21 = m.c[1].z;
   const T m02 = m.c[2].x, m12 = m.c[2].y, m22 = m.c[2].z;

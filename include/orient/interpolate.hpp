@@ -13,7 +13,7 @@
 #include <type_traits>
 
 #include "config.hpp"
-#include "detail/trig.hpp"  // ORIENT_DETAIL_ALWAYS_INLINE
+#include "detail/attributes.hpp"
 #include "quat.hpp"
 #include "scalar.hpp"
 

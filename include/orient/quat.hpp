@@ -222,7 +222,7 @@ quat<T> normalize_slow_checked(const quat<T>& q) noexcept {
 /// ORIENT_ASSERT fires. NaN or infinity in, NaN out. The fast path is one range compare,
 /// the square-root instruction and a division, as short as GLM's normalize.
 template <class T>
-ORIENT_DETAIL_SQRT_INLINE quat<T> normalize(const quat<T>& q) noexcept {
+ORIENT_DETAIL_ALWAYS_INLINE quat<T> normalize(const quat<T>& q) noexcept {
   const T n2 = norm_sq(q);
   // float: one division of all four lanes (one rounding; no more instructions than the
   // reciprocal and the multiplies). double: the reciprocal, since four double quotients

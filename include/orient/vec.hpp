@@ -11,35 +11,8 @@
 #include <type_traits>
 
 #include "config.hpp"
+#include "detail/attributes.hpp"
 #include "scalar.hpp"
-
-// Keeps a rarely taken path out of the caller's loop.
-#ifndef ORIENT_DETAIL_NOINLINE
-#if defined(__GNUC__) || defined(__clang__)
-#define ORIENT_DETAIL_NOINLINE __attribute__((noinline))
-#elif defined(_MSC_VER)
-#define ORIENT_DETAIL_NOINLINE __declspec(noinline)
-#else
-#define ORIENT_DETAIL_NOINLINE
-#endif
-#endif
-
-// A function with no side effect that reads no memory but its value arguments.
-#ifndef ORIENT_DETAIL_CONST
-#if defined(__GNUC__) || defined(__clang__)
-#define ORIENT_DETAIL_CONST __attribute__((const))
-#else
-#define ORIENT_DETAIL_CONST
-#endif
-#endif
-
-#ifndef ORIENT_DETAIL_SQRT_INLINE
-#if defined(__GNUC__) || defined(__clang__)
-#define ORIENT_DETAIL_SQRT_INLINE inline __attribute__((always_inline))
-#else
-#define ORIENT_DETAIL_SQRT_INLINE inline
-#endif
-#endif
 
 namespace orient {
 
@@ -287,7 +260,7 @@ bool is_normal_length_sq(T n2) noexcept {
 /// itself. std::sqrt must also set errno for x < 0, so compilers put a compare and a call
 /// beside it, which this caller has already ruled out. Other targets: std::sqrt.
 template <class T>
-ORIENT_DETAIL_SQRT_INLINE T sqrt_positive(T x) noexcept {
+ORIENT_DETAIL_ALWAYS_INLINE T sqrt_positive(T x) noexcept {
 #if (defined(__GNUC__) || defined(__clang__)) && defined(__SSE2__)
   if constexpr (std::is_same_v<T, float>) {
     typedef float f4 __attribute__((vector_size(16)));

@@ -28,11 +28,7 @@
 #include <limits>
 #include <type_traits>
 
-#if defined(__GNUC__) || defined(__clang__)
-#define ORIENT_DETAIL_ALWAYS_INLINE inline __attribute__((always_inline))
-#else
-#define ORIENT_DETAIL_ALWAYS_INLINE inline
-#endif
+#include "attributes.hpp"
 
 // g++ targeting AVX-512: where a loop of the call-free kernels below vectorizes.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__)
