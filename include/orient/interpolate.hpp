@@ -265,12 +265,10 @@ quat<T> nlerp(const quat<T>& q0, const quat<T>& q1, detail::non_deduced_t<T> t) 
   const quat<T> m = quat<T>::from_xyzw(a * q0.x + b * q1.x, a * q0.y + b * q1.y,
                                        a * q0.z + b * q1.z, a * q0.w + b * q1.w);
   const T n2 = norm_sq(m);
-  // normalize(m), with its range test (one compare) in line and its careful path out of line.
-  if (detail::is_normal_length_sq(n2)) {
-    if constexpr (std::is_same_v<T, float>) return m / detail::sqrt_positive(n2);
-    return m * (T(1) / detail::sqrt_positive(n2));  // as normalize: see there
-  }
-  return detail::normalize_slow(m);  // m is never zero (see above)
+  // normalize(m) without its zero-input assertion (m is zero only for two zero inputs,
+  // which give the identity): the range test in line, the careful path out of line.
+  if (detail::is_normal_length_sq(n2)) return detail::divide_by_length(m, n2);
+  return detail::normalize_slow(m);
 }
 
 namespace detail {

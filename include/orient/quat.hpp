@@ -215,6 +215,20 @@ quat<T> normalize_slow_checked(const quat<T>& q) noexcept {
                 "orient::normalize: a zero quaternion has no direction");
   return normalize_slow(q);
 }
+
+/// q / √n2, the fast path of normalize and nlerp, for n2 = |q|² a positive normal number
+/// (is_normal_length_sq). float: one division of all four lanes (one rounding; no more
+/// instructions than the reciprocal and the multiplies). double: the reciprocal, since four
+/// double quotients take the divider twice as long as one (measured 1.26x GLM's time at
+/// -O2).
+template <class T>
+ORIENT_DETAIL_ALWAYS_INLINE quat<T> divide_by_length(const quat<T>& q, T n2) noexcept {
+  if constexpr (std::is_same_v<T, float>) {
+    return q / sqrt_positive(n2);
+  } else {
+    return q * (T(1) / sqrt_positive(n2));
+  }
+}
 }  // namespace detail
 
 /// q / |q|, robust to very small and very large q; each component within 1.5 ulps of the
@@ -224,13 +238,7 @@ quat<T> normalize_slow_checked(const quat<T>& q) noexcept {
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE quat<T> normalize(const quat<T>& q) noexcept {
   const T n2 = norm_sq(q);
-  // float: one division of all four lanes (one rounding; no more instructions than the
-  // reciprocal and the multiplies). double: the reciprocal, since four double quotients
-  // take the divider twice as long as one (measured 1.26x GLM's time at -O2).
-  if (detail::is_normal_length_sq(n2)) {
-    if constexpr (std::is_same_v<T, float>) return q / detail::sqrt_positive(n2);
-    return q * (T(1) / detail::sqrt_positive(n2));
-  }
+  if (detail::is_normal_length_sq(n2)) return detail::divide_by_length(q, n2);
   return detail::normalize_slow_checked(q);
 }
 
@@ -247,7 +255,7 @@ std::optional<quat<T>> try_normalize(const quat<T>& q) noexcept {
 template <class T>
 std::optional<quat<T>> try_inverse(const quat<T>& q) noexcept {
   const T n2 = norm_sq(q);
-  if (n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max()) {
+  if (detail::is_normal_length_sq(n2)) {
     return conjugate(q) * (T(1) / n2);
   }
   if (std::isnan(n2)) return q * n2;
