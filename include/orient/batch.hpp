@@ -966,11 +966,8 @@ ORIENT_DETAIL_AVX2 void slerp_soa_simd(const T* const a[4], const T* const b[4],
   for (; i + L <= n; i += L) {
     const V tv = t_step ? load(t + i, V{}) : splat(*t, V{});
     if (!K::unit_t_only || all_unit_interval(tv)) {
-      const v4<V> r = lane_kernel<K>::template lanes<T>(
-          v4<V>{load(a[0] + i, V{}), load(a[1] + i, V{}), load(a[2] + i, V{}), load(a[3] + i, V{})},
-          v4<V>{load(b[0] + i, V{}), load(b[1] + i, V{}), load(b[2] + i, V{}), load(b[3] + i, V{})},
-          tv);
-      store(o[0] + i, r.x), store(o[1] + i, r.y), store(o[2] + i, r.z), store(o[3] + i, r.w);
+      store_soa(o, i,
+                lane_kernel<K>::template lanes<T>(load_soa(a, i, V{}), load_soa(b, i, V{}), tv));
     } else {
       for (std::size_t k = i; k < i + L; ++k) {
         const quat<T> r =
