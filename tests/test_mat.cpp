@@ -133,6 +133,18 @@ TYPED_TEST(Mat, SingularAndNonFiniteInverse) {
   using T = TypeParam;
   const mat3<T> singular = mat3<T>::from_rows({1, 2, 3}, {2, 4, 6}, {0, 1, 1});
   EXPECT_FALSE(try_inverse(singular).has_value());
+  // Scaled exactly (every product stays exact), it stays singular, also when its
+  // determinant is too small or too large for T and the inverse rescales it first.
+  for (const T s : {T(3), T(1) / T(64), std::ldexp(T(1), -100), std::ldexp(T(1), 100)}) {
+    EXPECT_FALSE(try_inverse(singular * s).has_value()) << static_cast<double>(s);
+    mat4<T> s4(singular * s);
+    s4(3, 3) = s;
+    EXPECT_FALSE(try_inverse(s4).has_value()) << static_cast<double>(s);
+  }
+  // The inverse of a matrix of subnormal entries does not fit in T: nullopt, not NaN.
+  EXPECT_FALSE(
+      try_inverse(mat3<T>::diagonal(vec3<T>{1, 2, 4} * std::numeric_limits<T>::denorm_min()))
+          .has_value());
   EXPECT_FALSE(try_inverse(mat3<T>::diagonal({0, 0, 0})).has_value());
   int& count = orient_test::assert_count();
   count = 0;

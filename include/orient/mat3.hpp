@@ -159,8 +159,11 @@ std::optional<mat3<T>> adjugate_inverse(const mat3<T>& m) noexcept {
 }
 
 /// try_inverse for mat3 and mat4: the adjugate inverse, with the matrix scaled so that its
-/// largest entry is 1 when the determinant is not a normal number (inverse(m) =
+/// largest entry is in [1, 2) when the determinant is not a normal number (inverse(m) =
 /// inverse(m / k) / k), so tiny and huge matrices do not underflow or overflow on the way.
+/// k is a power of two, so the scaling is exact (down to subnormal entries): a matrix with
+/// a zero determinant keeps it, where a rounded 1/k could make a singular matrix look
+/// invertible.
 template <class M, class Adjugate>
 std::optional<M> scaled_inverse(const M& m, Adjugate adjugate_inverse) noexcept {
   using T = typename M::value_type;
@@ -169,11 +172,14 @@ std::optional<M> scaled_inverse(const M& m, Adjugate adjugate_inverse) noexcept 
   if (d >= std::numeric_limits<T>::min() && d <= std::numeric_limits<T>::max()) {
     if (auto r = adjugate_inverse(m)) return r;
   }
-  const T k = max_abs_entries(m);
-  if (k == T(0)) return std::nullopt;
-  const std::optional<M> r = adjugate_inverse(m * (T(1) / k));
+  const T largest = max_abs_entries(m);
+  if (largest == T(0)) return std::nullopt;
+  // 1/k = s1 · s2, two factors because 1/k alone may not fit in T (k = denorm_min).
+  const int e = std::ilogb(largest);
+  const T s1 = std::ldexp(T(1), -(e / 2)), s2 = std::ldexp(T(1), -(e - e / 2));
+  const std::optional<M> r = adjugate_inverse((m * s1) * s2);
   if (!r) return std::nullopt;
-  const M inv = *r * (T(1) / k);
+  const M inv = (*r * s1) * s2;
   if (!all_finite(inv)) return std::nullopt;
   return inv;
 }

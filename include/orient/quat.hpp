@@ -316,11 +316,17 @@ vec3<T> axis(const quat<T>& q) noexcept {
   return {T(0), T(0), T(1)};
 }
 
-/// The smallest turn from p to q, in [0, π] (q and −q are the same rotation).
+/// The smallest turn from p to q, in [0, π] (q and −q are the same rotation); p and q need
+/// not be unit. Kahan's angle between two vectors: with a = p·|q| and b = ±q·|p| (the sign
+/// that makes a · b ≥ 0), the 4D angle between them is 2·atan2(|a − b|, |a + b|) and the
+/// turn is twice that. No product cancels, so a tiny turn keeps its relative accuracy,
+/// also when the compiler fuses multiplies and adds (the quaternion product conj(p) * q
+/// would cancel there: its rounding error is the whole answer).
 template <class T>
 T angle_between(const quat<T>& p, const quat<T>& q) noexcept {
-  const quat<T> d = difference(p, q);
-  return T(2) * std::atan2(length(d.vec()), std::fabs(d.w));
+  const T np = norm(p), nq = norm(q);
+  const quat<T> a = p * nq, b = (dot(p, q) < T(0) ? -q : q) * np;
+  return T(4) * std::atan2(norm(a - b), norm(a + b));
 }
 
 /// The rotation vector θn (scipy's rotvec), with θ in [0, π]: q is taken with w ≥ 0.
