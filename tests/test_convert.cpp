@@ -181,6 +181,44 @@ TYPED_TEST(Convert, TryToQuatSaysWhy) {
             quat<T>::from_wxyz(0, 1, 0, 0));
 }
 
+// to_quat(mat3) has a SIMD-lane version in builds that target AVX-512VL; it must give the
+// plain scalar version's result to the bit for every finite matrix: rotations, their
+// corners (ties between the candidates), and matrices that are not rotations at all,
+// tiny, huge, with ±0 entries. In other builds to_quat is the scalar version itself.
+TYPED_TEST(Convert, ToQuatIsTheScalarVersionToTheBit) {
+  using T = TypeParam;
+  orient_test::rng<T> r(35);
+  std::vector<mat3<T>> ms;
+  for (int n = 0; n < 20000; ++n) ms.push_back(to_mat3(r.unit_quat()));
+  for (const quat<T>& q : corner_quats(r)) ms.push_back(to_mat3(q));
+  const T scales[] = {T(1),
+                      T(2),
+                      T(1e-30),
+                      T(1e30),
+                      std::numeric_limits<T>::max() / 2,
+                      std::numeric_limits<T>::denorm_min()};
+  for (const T scale : scales) {
+    for (int n = 0; n < 2000; ++n)
+      ms.push_back(mat3<T>(r.vec3(scale), r.vec3(scale), r.vec3(scale)));
+  }
+  // Entries from a small set, so that candidates tie and entries are ±0.
+  const T few[] = {T(0), -T(0), T(1), T(-1), T(0.5), T(-0.5)};
+  for (int n = 0; n < 4000; ++n) {
+    mat3<T> m;
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j)
+        m(i, j) = few[static_cast<std::size_t>(r.uniform(T(0), T(6))) % 6];
+    ms.push_back(m);
+  }
+  ms.push_back(mat3<T>());
+  ms.push_back(mat3<T>(vec3<T>{}, vec3<T>{}, vec3<T>{}));
+  for (const mat3<T>& m : ms) {
+    const quat<T> a = to_quat(m), b = detail::to_quat_generic(m);
+    ASSERT_TRUE(orient_test::same_value(a, b))
+        << orient_test::show(a) << " vs " << orient_test::show(b);
+  }
+}
+
 TYPED_TEST(Convert, NanInNanOut) {
   using T = TypeParam;
   const T nan = std::numeric_limits<T>::quiet_NaN();

@@ -10,8 +10,10 @@
 #include <cstddef>
 #include <limits>
 #include <optional>
+#include <type_traits>
 
 #include "config.hpp"
+#include "detail/to_quat_simd.hpp"
 #include "mat3.hpp"
 #include "mat4.hpp"
 #include "quat.hpp"
@@ -46,22 +48,17 @@ constexpr mat4<T> rigid(const quat<T>& q, vec3<T> translation) noexcept {
   return mat4<T>(to_mat3(q), translation);
 }
 
-/// The unit quaternion of the rotation matrix m, robust for every rotation (180° turns,
-/// trace near −1, included): Shepperd's method, which takes the square root of the
-/// largest of 4w², 4x², 4y², 4z² (at least 1), so no component comes from a cancelled
-/// difference. The choice is made with selects, not branches (random input does not
-/// stall the pipeline). The largest of |w|, |x|, |y|, |z| comes out positive, as in GLM's
-/// quat_cast. m must be a rotation (nothing is checked; see try_to_quat); the result is
-/// unit and within a few ε of the exact quaternion. NaN in, NaN out. Always inlined (g++
-/// otherwise keeps the float one out of line, a call per matrix in a loop).
+namespace detail {
+/// to_quat(mat3) for any T in plain scalar code (see to_quat below; to_quat_simd.hpp has
+/// the same operations on SIMD lanes).
 template <class T>
-ORIENT_DETAIL_ALWAYS_INLINE quat<T> to_quat(const mat3<T>& m) noexcept {
+ORIENT_DETAIL_ALWAYS_INLINE quat<T> to_quat_generic(const mat3<T>& m) noexcept {
   const T m00 = m.c[0].x, m10 = m.c[0].y, m20 = m.c[0].z;
   const T m01 = m.c[1].x, m11 = m.c[1].y, m21 = m.c[1].z;
   const T m02 = m.c[2].x, m12 = m.c[2].y, m22 = m.c[2].z;
   // 4w² − 1, 4x² − 1, 4y² − 1, 4z² − 1
   const T tw = m00 + m11 + m22, tx = m00 - m11 - m22;
-  const T ty = m11 - m00 - m22, tz = m22 - m00 - m11;
+  const T ty = m11 - m00 - m22, tz = m22 - (m00 + m11);
   // 4wx, 4wy, 4wz, 4xy, 4xz, 4yz
   const T wx = m21 - m12, wy = m02 - m20, wz = m10 - m01;
   const T xy = m01 + m10, xz = m02 + m20, yz = m12 + m21;
@@ -82,6 +79,26 @@ ORIENT_DETAIL_ALWAYS_INLINE quat<T> to_quat(const mat3<T>& m) noexcept {
   const T y = low ? (w_over_x ? wy : xy) : (y_over_z ? big : yz);
   const T z = low ? (w_over_x ? wz : xz) : (y_over_z ? yz : big);
   return quat<T>::from_wxyz(w * s, x * s, y * s, z * s);
+}
+}  // namespace detail
+
+/// The unit quaternion of the rotation matrix m, robust for every rotation (180° turns,
+/// trace near −1, included): Shepperd's method, which takes the square root of the
+/// largest of 4w², 4x², 4y², 4z² (at least 1), so no component comes from a cancelled
+/// difference. The choice is made with selects, not branches (random input does not
+/// stall the pipeline). The largest of |w|, |x|, |y|, |z| comes out positive, as in GLM's
+/// quat_cast. m must be a rotation (nothing is checked; see try_to_quat); the result is
+/// unit and within a few ε of the exact quaternion. NaN in, NaN out. Builds that target
+/// AVX-512VL compute float and double on SIMD lanes, with the same result to the bit for
+/// every finite matrix. Always inlined (g++ otherwise keeps the float one out of line, a
+/// call per matrix in a loop).
+template <class T>
+ORIENT_DETAIL_ALWAYS_INLINE quat<T> to_quat(const mat3<T>& m) noexcept {
+#if defined(ORIENT_DETAIL_TO_QUAT_SIMD)
+  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>)
+    return detail::to_quat_simd(m);
+#endif
+  return detail::to_quat_generic(m);
 }
 
 /// The unit quaternion of the rotation part (upper left 3×3) of m.

@@ -83,6 +83,17 @@ inline ::testing::AssertionResult near(double a, double b, long double tol) {
   return near<long double>(a, b, tol);
 }
 
+/// The same value: equal with the same sign (so +0 and −0 differ), or both NaN.
+template <class T>
+bool same_value(T a, T b) {
+  return (std::isnan(a) && std::isnan(b)) || (a == b && std::signbit(a) == std::signbit(b));
+}
+template <class T>
+bool same_value(const orient::quat<T>& a, const orient::quat<T>& b) {
+  return same_value(a.x, b.x) && same_value(a.y, b.y) && same_value(a.z, b.z) &&
+         same_value(a.w, b.w);
+}
+
 /// The angle of the rotation that takes b to a, in radians, computed in long double;
 /// q and −q give 0. Inputs need not be exactly unit (they are normalized in long double).
 template <class T>
