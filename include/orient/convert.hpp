@@ -85,12 +85,12 @@ ORIENT_DETAIL_ALWAYS_INLINE quat<T> to_quat_generic(const mat3<T>& m) noexcept {
 /// The unit quaternion of the rotation matrix m, robust for every rotation (180° turns,
 /// trace near −1, included): Shepperd's method, which takes the square root of the
 /// largest of 4w², 4x², 4y², 4z² (at least 1), so no component comes from a cancelled
-/// difference. The choice is made with selects, not branches (random input does not
-/// stall the pipeline). The largest of |w|, |x|, |y|, |z| comes out positive, as in GLM's
+/// difference. The largest of |w|, |x|, |y|, |z| comes out positive, as in GLM's
 /// quat_cast. m must be a rotation (nothing is checked; see try_to_quat); the result is
 /// unit and within a few ε of the exact quaternion. NaN in, NaN out. Builds that target
-/// AVX-512VL compute float and double on SIMD lanes, with the same result to the bit for
-/// every finite matrix. Always inlined (g++ otherwise keeps the float one out of line, a
+/// AVX2 and FMA compute float and double on SIMD lanes with no branch, with the same
+/// result to the bit for every finite matrix; other builds use selects (which g++ may
+/// compile as jumps). Always inlined (g++ otherwise keeps the float one out of line, a
 /// call per matrix in a loop).
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE quat<T> to_quat(const mat3<T>& m) noexcept {
