@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <iostream>
 #include <limits>
 #include <orient/batch.hpp>
 #include <orient/interpolate.hpp>
@@ -597,6 +598,42 @@ TEST(BatchLayout, SoaTypesRoundTrip) {
   v.set(0, {1.0, 2.0, 3.0});
   EXPECT_EQ(v.get(0), (vec3<double>{1.0, 2.0, 3.0}));
   EXPECT_EQ(v.get(1), (vec3<double>{}));
+}
+
+/// The accurate slerp kernel's two polynomials (detail::batch::poly) against their
+/// functions in long double over their whole domains, with the coefficients as stored in
+/// T: atan(r)/r for r in [0, tan(π/8)] and sin(x)/x for x in [0, π/2], both in the square.
+/// The bounds are the ones batch.hpp documents.
+TYPED_TEST(Batch, SlerpPolynomialsMeetTheirBounds) {
+  using T = TypeParam;
+  if constexpr (sizeof(T) > sizeof(double)) {
+    GTEST_SKIP() << "the lanes are float and double only";
+  } else {
+    using L = long double;
+    using P = orient::detail::batch::poly<T>;
+    auto horner = [](const T* c, std::size_t n, L x) {
+      L p = 0;
+      for (std::size_t i = n; i-- > 0;) p = p * x + c[i];
+      return p;
+    };
+    const L tan_eighth_pi = 0.414213562373095048801688724209698L;
+    const L half_pi = 1.57079632679489661923132169163975L;
+    L worst_atan = 0, worst_sinc = 0;
+    const int n = 50000;
+    for (int i = 0; i <= n; ++i) {
+      const L r = tan_eighth_pi * L(i) / n, x = half_pi * L(i) / n;
+      const L atan_r = i == 0 ? L(1) : std::atan(r) / r, sinc_x = i == 0 ? L(1) : std::sin(x) / x;
+      worst_atan = std::fmax(worst_atan, std::fabs(horner(P::atan_c, P::atan_n, r * r) - atan_r));
+      worst_sinc = std::fmax(worst_sinc, std::fabs(horner(P::sinc_c, P::sinc_n, x * x) - sinc_x));
+    }
+    const bool low = sizeof(T) == sizeof(float);
+    EXPECT_LE(worst_atan, low ? 1.3e-9L : 4.2e-18L);
+    EXPECT_LE(worst_sinc, low ? 9.0e-9L : 1.6e-17L);
+    EXPECT_GT(worst_atan * worst_sinc, 0.0L);  // not exact: the check can fail
+    std::cout << "[measured] slerp lane polynomials <" << (low ? "float" : "double")
+              << ">: atan(r)/r " << static_cast<double>(worst_atan) << ", sinc "
+              << static_cast<double>(worst_sinc) << "\n";
+  }
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <iostream>
+#include <iterator>
 #include <limits>
 #include <orient/detail/trig.hpp>
 #include <type_traits>
@@ -235,6 +236,44 @@ TYPED_TEST(Trig, SqrtNonnegWholeDomain) {
   EXPECT_TRUE(std::isnan(sqrt_under_test(std::numeric_limits<T>::quiet_NaN())));
   std::cout << "[measured] sqrt_call_free worst error: " << static_cast<double>(worst)
             << " eps (relative)\n";
+}
+
+/// The polynomials themselves (detail::trig_poly, coefficients as stored in T) against
+/// their functions in long double over the whole reduced intervals, as relative errors:
+/// atan(r)/r for r in [0, tan(π/8)], sin(x)/x and cos x for x in [0, π/4], all in the
+/// square. trig.hpp documents these bounds.
+TYPED_TEST(Trig, PolynomialsMeetTheirBounds) {
+  using T = TypeParam;
+  if constexpr (!orient::detail::has_trig_poly<T>) {
+    GTEST_SKIP() << "long double uses the standard functions";
+  } else {
+    using L = long double;
+    using P = orient::detail::trig_poly<T>;
+    auto eval = [](const auto& c, L u) {
+      L r = c[0];
+      for (std::size_t i = 1; i < std::size(c); ++i) r = r * u + c[i];
+      return r;
+    };
+    const L tan_eighth_pi = 0.414213562373095048801688724209698L;
+    const L quarter_pi = 0.785398163397448309615660845819875721L;
+    L e_atan = 0, e_sin = 0, e_cos = 0;
+    const int n = 50000;
+    for (int i = 0; i <= n; ++i) {
+      const L r = tan_eighth_pi * L(i) / n, x = quarter_pi * L(i) / n;
+      const L atan_r = i == 0 ? L(1) : std::atan(r) / r, sinc_x = i == 0 ? L(1) : std::sin(x) / x;
+      e_atan = std::fmax(e_atan, std::fabs(eval(P::atan_c, r * r) / atan_r - 1));
+      e_sin = std::fmax(e_sin, std::fabs(eval(P::sin_c, x * x) / sinc_x - 1));
+      e_cos = std::fmax(e_cos, std::fabs(eval(P::cos_c, x * x) / std::cos(x) - 1));
+    }
+    const bool low = sizeof(T) == sizeof(float);
+    EXPECT_LE(e_atan, low ? 1.4e-9L : 5.7e-18L);
+    EXPECT_LE(e_sin, low ? 6.8e-9L : 6.8e-18L);
+    EXPECT_LE(e_cos, low ? 4.1e-9L : 5.2e-17L);
+    EXPECT_GT(e_atan * e_sin * e_cos, 0.0L);  // not exact: the check can fail
+    std::cout << "[measured] trig polynomials <" << (low ? "float" : "double") << ">: atan "
+              << static_cast<double>(e_atan) << ", sin " << static_cast<double>(e_sin) << ", cos "
+              << static_cast<double>(e_cos) << " (relative)\n";
+  }
 }
 
 }  // namespace

@@ -144,10 +144,12 @@ namespace batch {
 // θ → 0 needs no branch: w0 = (1−t)·sinc((1−t)θ)/sinc θ, w1 = t·sinc(tθ)/sinc θ (divided,
 // not multiplied by a reciprocal, so t = 0 and t = 1 give a and b' bit for bit).
 // atan is reduced to |r| ≤ tan(π/8) (r = (x − 1)/(x + 1) + π/4 above it) and both atan(r)/r
-// and sinc are polynomials in the square, Chebyshev fits on the whole reduced domain:
-// float |error| ≤ 6.3e-10 (atan, degree 5) and 4.3e-9 (sinc on [0, π/2], degree 4);
-// double 1.3e-18 (atan, degree 11) and 2.1e-19 (sinc, degree 8). Lanes with t outside
-// [0, 1] (tθ leaves the sinc domain), and the scalar path, use orient::slerp.
+// and sinc are polynomials in the square, Chebyshev fits on the whole reduced domain.
+// With the coefficients as stored (test_batch measures them against long double):
+// float |error| ≤ 1.3e-9 (atan, degree 5) and 9.0e-9 (sinc on [0, π/2], degree 4);
+// double 4.2e-18 (atan, degree 11) and 1.6e-17 (sinc, degree 8), all far below ε. Lanes
+// with t outside [0, 1] (tθ leaves the sinc domain), and the scalar path, use
+// orient::slerp.
 // ---------------------------------------------------------------------------------------
 
 template <class T>

@@ -6,8 +6,9 @@
 ///
 /// Coefficients: Chebyshev interpolation (degree 5 and 11 for atan, 3 and 6 for sin, 4 and
 /// 7 for cos, in the square of the argument), fitted in long double on the whole reduced
-/// interval; relative polynomial error ≤ 6.3e-10 / 2.0e-18 (atan, float / double),
-/// 3.4e-9 / 3.8e-18 (sin), 6.7e-11 / 8.7e-19 (cos), far below the rounding of the type.
+/// interval. Relative polynomial error with the coefficients as stored (tested against
+/// long double): ≤ 1.4e-9 / 5.7e-18 (atan, float / double), 6.8e-9 / 6.8e-18 (sin),
+/// 4.1e-9 / 5.2e-17 (cos), far below the rounding of the type.
 /// Measured worst errors of the finished functions against long double (tests/test_trig.cpp,
 /// every direction at scales 1e-30 to 1e20 and ratios down to 1e-30; sin and cos on a dense
 /// grid up to the reduction limit and next to every multiple of π/2 there): atan2 1.42 ε
