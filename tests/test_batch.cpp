@@ -611,9 +611,9 @@ TYPED_TEST(Batch, SlerpPolynomialsMeetTheirBounds) {
   } else {
     using L = long double;
     using P = orient::detail::batch::poly<T>;
-    auto horner = [](const T* c, std::size_t n, L x) {
-      L p = 0;
-      for (std::size_t i = n; i-- > 0;) p = p * x + c[i];
+    auto horner = [](const T* c, std::size_t n, L x) {  // c: highest degree first
+      L p = c[0];
+      for (std::size_t i = 1; i < n; ++i) p = p * x + c[i];
       return p;
     };
     const L tan_eighth_pi = 0.414213562373095048801688724209698L;

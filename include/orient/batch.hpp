@@ -153,29 +153,29 @@ namespace batch {
 // ---------------------------------------------------------------------------------------
 
 template <class T>
-struct poly;  // coefficients lowest degree first (for horner_n)
+struct poly;
 template <>
 struct poly<float> {
   static constexpr std::size_t atan_n = 6, sinc_n = 5;
-  static constexpr float atan_c[atan_n] = {0.99999999937122815559f,  -0.33333306893048512837f,
-                                           0.199981830410832056024f, -0.142395326696489745782f,
-                                           0.105698288064144480716f, -0.0602630522765845909882f};
-  static constexpr float sinc_c[sinc_n] = {0.99999999569880901928f, -0.166666579478460114359f,
-                                           0.00833305017067177324831f, -0.000198090174086780038002f,
-                                           0.00000260510763533478812718f};
+  static constexpr float atan_c[atan_n] = {-0.0602630522765845909882f, 0.105698288064144480716f,
+                                           -0.142395326696489745782f,  0.199981830410832056024f,
+                                           -0.33333306893048512837f,   0.99999999937122815559f};
+  static constexpr float sinc_c[sinc_n] = {0.00000260510763533478812718f,
+                                           -0.000198090174086780038002f, 0.00833305017067177324831f,
+                                           -0.166666579478460114359f, 0.99999999569880901928f};
 };
 template <>
 struct poly<double> {
   static constexpr std::size_t atan_n = 12, sinc_n = 9;
   static constexpr double atan_c[atan_n] = {
-      0.999999999999999998737,   -0.333333333333331211634,  0.199999999999408914622,
-      -0.14285714279250244942,   0.111111107449196582369,   -0.0909089680906402707612,
-      0.0769204533090222495211,  -0.0666295181362919008814, 0.0584687829733087252005,
-      -0.0503510245660155184283, 0.037965257453865936236,   -0.0178053972054194452284};
+      -0.0178053972054194452284, 0.037965257453865936236,   -0.0503510245660155184283,
+      0.0584687829733087252005,  -0.0666295181362919008814, 0.0769204533090222495211,
+      -0.0909089680906402707612, 0.111111107449196582369,   -0.14285714279250244942,
+      0.199999999999408914622,   -0.333333333333331211634,  0.999999999999999998737};
   static constexpr double sinc_c[sinc_n] = {
-      0.999999999999999999793,    -0.166666666666666653072,    0.00833333333333318638401,
-      -0.0001984126984120867517,  0.0000027557319211229606622, -2.50521068905695195395e-8,
-      1.60589408784865599308e-10, -7.64302655797163266348e-13, 2.72157494229834428263e-15};
+      2.72157494229834428263e-15, -7.64302655797163266348e-13, 1.60589408784865599308e-10,
+      -2.50521068905695195395e-8, 0.0000027557319211229606622, -0.0001984126984120867517,
+      0.00833333333333318638401,  -0.166666666666666653072,    0.999999999999999999793};
 };
 
 /// The scalar path, the lanes the kernel cannot take (t outside [0, 1]) and long double:
@@ -370,12 +370,10 @@ ORIENT_DETAIL_AVX2 inline v3<V> rotate_lanes(const v4<V>& q, const v3<V>& v) noe
           fma(q.w, tz2, v.z) + fms(q.x, ty2, q.y * tx2)};
 }
 
-/// c[0] + c[1]x + ... + c[N−1]x^(N−1) on lanes (Horner: the lanes are independent, so
-/// the short chains of Estrin's form buy nothing here and cost multiplies).
-template <int N, class T, class V>
-ORIENT_DETAIL_AVX2 inline V horner_n(const T* c, V x) noexcept {
-  V r = splat(c[N - 1], V{});
-  for (int i = N - 2; i >= 0; --i) r = fma(r, x, splat(c[i], V{}));
+template <class T, std::size_t n, class V>
+ORIENT_DETAIL_AVX2 inline V horner_lanes(const T (&c)[n], V u) noexcept {
+  V r = splat(c[0], V{});
+  for (std::size_t i = 1; i < n; ++i) r = fma(r, u, splat(c[i], V{}));
   return r;
 }
 
@@ -400,16 +398,25 @@ ORIENT_DETAIL_AVX2 inline v4<V> slerp_lanes(const v4<V>& a, const v4<V>& b0, V t
   const V cut = c * splat(T(0.41421356237309504880), V{});
   const V r = select_gt(s, cut, big_num, s) / select_gt(s, cut, big_den, c);
   const V off = select_gt(s, cut, splat(T(0.78539816339744830962), V{}), splat(T(0), V{}));
-  const V half = fma(r, horner_n<poly<T>::atan_n>(poly<T>::atan_c, r * r), off);
+  const V half = fma(r, horner_lanes(poly<T>::atan_c, r * r), off);
   const V theta = half + half;
   const V one = splat(T(1), V{});
   const V u = one - t;
-  const V k = horner_n<poly<T>::sinc_n>(poly<T>::sinc_c, theta * theta);
+  const V k = horner_lanes(poly<T>::sinc_c, theta * theta);
   const V x0 = u * theta, x1 = t * theta;
-  const V w0 = u * horner_n<poly<T>::sinc_n>(poly<T>::sinc_c, x0 * x0) / k;
-  const V w1 = t * horner_n<poly<T>::sinc_n>(poly<T>::sinc_c, x1 * x1) / k;
+  const V w0 = u * horner_lanes(poly<T>::sinc_c, x0 * x0) / k;
+  const V w1 = t * horner_lanes(poly<T>::sinc_c, x1 * x1) / k;
   return {fma(w0, a.x, w1 * b.x), fma(w0, a.y, w1 * b.y), fma(w0, a.z, w1 * b.z),
           fma(w0, a.w, w1 * b.w)};
+}
+
+/// c[0] + c[1]x + ... + c[N−1]x^(N−1) on lanes (Horner: the lanes are independent, so
+/// the short chains of Estrin's form buy nothing here and cost multiplies).
+template <int N, class T, class V>
+ORIENT_DETAIL_AVX2 inline V horner_n(const T* c, V x) noexcept {
+  V r = splat(c[N - 1], V{});
+  for (int i = N - 2; i >= 0; --i) r = fma(r, x, splat(c[i], V{}));
+  return r;
 }
 
 /// orient::slerp_fast on lanes, any t: the same formula with the same polynomials
