@@ -410,13 +410,22 @@ ORIENT_DETAIL_AVX2 inline v4<V> slerp_lanes(const v4<V>& a, const v4<V>& b0, V t
           fma(w0, a.w, w1 * b.w)};
 }
 
+/// r·x^(I+1) + c[I]x^I + ... + c[0] on lanes: Horner's steps written out at compile time
+/// (g++ -O2 does not unroll the equivalent loop over a pointer, which then reloads and
+/// broadcasts a coefficient per step).
+template <int I, class T, class V>
+ORIENT_DETAIL_AVX2 inline V horner_steps(const T* c, V x, V r) noexcept {
+  if constexpr (I < 0) {
+    return r;
+  } else {
+    return horner_steps<I - 1>(c, x, fma(r, x, splat(c[I], V{})));
+  }
+}
 /// c[0] + c[1]x + ... + c[N−1]x^(N−1) on lanes (Horner: the lanes are independent, so
 /// the short chains of Estrin's form buy nothing here and cost multiplies).
 template <int N, class T, class V>
 ORIENT_DETAIL_AVX2 inline V horner_n(const T* c, V x) noexcept {
-  V r = splat(c[N - 1], V{});
-  for (int i = N - 2; i >= 0; --i) r = fma(r, x, splat(c[i], V{}));
-  return r;
+  return horner_steps<N - 2>(c, x, splat(c[N - 1], V{}));
 }
 
 /// orient::slerp_fast on lanes, any t: the same formula with the same polynomials
