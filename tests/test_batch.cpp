@@ -611,11 +611,6 @@ TYPED_TEST(Batch, SlerpPolynomialsMeetTheirBounds) {
   } else {
     using L = long double;
     using P = orient::detail::batch::poly<T>;
-    auto horner = [](const T* c, std::size_t n, L x) {  // c: highest degree first
-      L p = c[0];
-      for (std::size_t i = 1; i < n; ++i) p = p * x + c[i];
-      return p;
-    };
     const L tan_eighth_pi = 0.414213562373095048801688724209698L;
     const L half_pi = 1.57079632679489661923132169163975L;
     L worst_atan = 0, worst_sinc = 0;
@@ -623,8 +618,10 @@ TYPED_TEST(Batch, SlerpPolynomialsMeetTheirBounds) {
     for (int i = 0; i <= n; ++i) {
       const L r = tan_eighth_pi * L(i) / n, x = half_pi * L(i) / n;
       const L atan_r = i == 0 ? L(1) : std::atan(r) / r, sinc_x = i == 0 ? L(1) : std::sin(x) / x;
-      worst_atan = std::fmax(worst_atan, std::fabs(horner(P::atan_c, P::atan_n, r * r) - atan_r));
-      worst_sinc = std::fmax(worst_sinc, std::fabs(horner(P::sinc_c, P::sinc_n, x * x) - sinc_x));
+      worst_atan = std::fmax(
+          worst_atan, std::fabs(orient_test::horner_highest_first(P::atan_c, r * r) - atan_r));
+      worst_sinc = std::fmax(
+          worst_sinc, std::fabs(orient_test::horner_highest_first(P::sinc_c, x * x) - sinc_x));
     }
     const bool low = sizeof(T) == sizeof(float);
     EXPECT_LE(worst_atan, low ? 1.3e-9L : 4.2e-18L);

@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <cstring>
 #include <iostream>
-#include <iterator>
 #include <limits>
 #include <orient/detail/trig.hpp>
 #include <type_traits>
@@ -249,11 +248,6 @@ TYPED_TEST(Trig, PolynomialsMeetTheirBounds) {
   } else {
     using L = long double;
     using P = orient::detail::trig_poly<T>;
-    auto eval = [](const auto& c, L u) {
-      L r = c[0];
-      for (std::size_t i = 1; i < std::size(c); ++i) r = r * u + c[i];
-      return r;
-    };
     const L tan_eighth_pi = 0.414213562373095048801688724209698L;
     const L quarter_pi = 0.785398163397448309615660845819875721L;
     L e_atan = 0, e_sin = 0, e_cos = 0;
@@ -261,9 +255,12 @@ TYPED_TEST(Trig, PolynomialsMeetTheirBounds) {
     for (int i = 0; i <= n; ++i) {
       const L r = tan_eighth_pi * L(i) / n, x = quarter_pi * L(i) / n;
       const L atan_r = i == 0 ? L(1) : std::atan(r) / r, sinc_x = i == 0 ? L(1) : std::sin(x) / x;
-      e_atan = std::fmax(e_atan, std::fabs(eval(P::atan_c, r * r) / atan_r - 1));
-      e_sin = std::fmax(e_sin, std::fabs(eval(P::sin_c, x * x) / sinc_x - 1));
-      e_cos = std::fmax(e_cos, std::fabs(eval(P::cos_c, x * x) / std::cos(x) - 1));
+      e_atan = std::fmax(
+          e_atan, std::fabs(orient_test::horner_highest_first(P::atan_c, r * r) / atan_r - 1));
+      e_sin = std::fmax(e_sin,
+                        std::fabs(orient_test::horner_highest_first(P::sin_c, x * x) / sinc_x - 1));
+      e_cos = std::fmax(
+          e_cos, std::fabs(orient_test::horner_highest_first(P::cos_c, x * x) / std::cos(x) - 1));
     }
     const bool low = sizeof(T) == sizeof(float);
     EXPECT_LE(e_atan, low ? 1.4e-9L : 5.7e-18L);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstddef>
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <iomanip>
@@ -81,6 +82,15 @@ inline ::testing::AssertionResult near(float a, float b, long double tol) {
 }
 inline ::testing::AssertionResult near(double a, double b, long double tol) {
   return near<long double>(a, b, tol);
+}
+
+/// The polynomial c[0]x^(n−1) + ... + c[n−1] (coefficients highest degree first, as the
+/// library's tables store them) evaluated in long double, for checking the tables' errors.
+template <class T, std::size_t n>
+long double horner_highest_first(const T (&c)[n], long double x) {
+  long double p = c[0];
+  for (std::size_t i = 1; i < n; ++i) p = p * x + c[i];
+  return p;
 }
 
 /// The same value: equal with the same sign (so +0 and −0 differ), or both NaN.
