@@ -493,3 +493,76 @@ TEST(EulerFloat, BothHalfAnglePathsAllSequences) {
   std::cout << "[measured] float euler -> quat, table path " << static_cast<double>(table)
             << " rad, float polynomials " << static_cast<double>(poly) << " rad\n";
 }
+
+#if defined(ORIENT_DETAIL_EULER_SIMD)
+// The SIMD lanes (builds with AVX2 and FMA) against the same product in long double, all
+// 12 sequences, float and double: random angles, ±0 and tiny ones, neighbours of multiples
+// of π, and angles up to the reduction's limit (|a/2| = 1e5). Beyond it, for infinity and
+// for NaN the lanes decline, and the public conversion's scalar code takes the angles.
+// Tolerance: float 2 ε (computed in double, rounded once per component), double the 4 ε of
+// the scalar code.
+template <class T>
+long double lanes_tol() {
+  return std::is_same_v<T, float> ? ulps<T>(2) : to_quat_tol<T>();
+}
+template <class T>
+long double lanes_to_quat_worst() {
+  orient_test::rng<T> r(91);
+  const std::vector<T> angles = {T(0),    T(-0.0),  T(1e-30),    T(-3e-8),
+                                 pi_v<T>, -pi_v<T>, 2 * pi_v<T>, T(100.53),
+                                 T(-1e4), T(1.9e5), T(-2e5),     T(1.57079637)};
+  long double worst = 0;
+  for (axes a : all_axes) {
+    for (int n = 0; n < 4000; ++n) {
+      const auto pick = [&] {
+        return n % 2 == 0 ? angles[static_cast<std::size_t>(r.engine()() % angles.size())]
+                          : r.uniform(T(-7), T(7));
+      };
+      const T a1 = pick(), a2 = pick(), a3 = pick();
+      detail::with_axes(a, [&](auto i, auto j, auto k) {
+        constexpr int I = decltype(i)::value, J = decltype(j)::value, K = decltype(k)::value;
+        quat<T> q;
+        ASSERT_TRUE((detail::extrinsic_to_quat_simd<I, J, K>(a1, a2, a3, q)));
+        const quat<long double> ref = detail::extrinsic_to_quat<I, J, K, long double>(
+            static_cast<long double>(a1), static_cast<long double>(a2),
+            static_cast<long double>(a3));
+        const quat<long double> ql = quat<long double>::from_xyzw(q.x, q.y, q.z, q.w);
+        const long double err = 2 * std::fmin(norm(ql - ref), norm(ql + ref));
+        worst = std::fmax(worst, err);
+        EXPECT_LE(err, lanes_tol<T>())
+            << convention_name(a, frame::world) << ": " << a1 << " " << a2 << " " << a3;
+      });
+    }
+    const T inf = std::numeric_limits<T>::infinity();
+    for (T bad : {std::numeric_limits<T>::quiet_NaN(), inf, -inf, T(2.0001e5), T(-1e30)}) {
+      detail::with_axes(a, [&](auto i, auto j, auto k) {
+        constexpr int I = decltype(i)::value, J = decltype(j)::value, K = decltype(k)::value;
+        quat<T> q = quat<T>::identity();
+        EXPECT_FALSE((detail::extrinsic_to_quat_simd<I, J, K>(T(0.5), bad, T(1), q)));
+        EXPECT_FALSE((detail::extrinsic_to_quat_simd<I, J, K>(bad, T(0.5), T(1), q)));
+        EXPECT_FALSE((detail::extrinsic_to_quat_simd<I, J, K>(T(0.5), T(1), bad, q)));
+        EXPECT_EQ(q.w, T(1));  // untouched
+        // The public path: the scalar code's result.
+        const quat<T> s = detail::euler_to_quat<I, J, K>(T(0.5), bad, T(1));
+        if (std::isfinite(bad)) {
+          const quat<long double> ref = detail::extrinsic_to_quat<I, J, K, long double>(
+              0.5L, static_cast<long double>(bad), 1.0L);
+          const quat<long double> sl = quat<long double>::from_xyzw(s.x, s.y, s.z, s.w);
+          EXPECT_LE(2 * std::fmin(norm(sl - ref), norm(sl + ref)), to_quat_tol<T>()) << bad;
+        } else {
+          EXPECT_TRUE(std::isnan(s.x) && std::isnan(s.y) && std::isnan(s.z) && std::isnan(s.w));
+        }
+      });
+    }
+  }
+  return worst;
+}
+
+TEST(EulerLanes, MatchLongDoubleAllSequences) {
+  const long double f = lanes_to_quat_worst<float>();
+  const long double d = lanes_to_quat_worst<double>();
+  std::cout << "[measured] euler -> quat on SIMD lanes: float "
+            << static_cast<double>(f / std::numeric_limits<float>::epsilon()) << " eps, double "
+            << static_cast<double>(d / std::numeric_limits<double>::epsilon()) << " eps\n";
+}
+#endif

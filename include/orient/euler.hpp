@@ -23,6 +23,7 @@
 
 #include "angle.hpp"
 #include "convert.hpp"
+#include "detail/euler_simd.hpp"
 #include "detail/trig.hpp"
 #include "frame.hpp"
 #include "mat3.hpp"
@@ -270,6 +271,30 @@ ORIENT_DETAIL_ALWAYS_INLINE quat<T> extrinsic_to_quat(T a1, T a2, T a3) noexcept
   }
 }
 
+/// extrinsic_to_quat kept out of line: where the SIMD lanes take the common case, the
+/// scalar code is only for angles beyond their range, infinity and NaN.
+template <int I, int J, int K, class T>
+ORIENT_DETAIL_NOINLINE quat<T> extrinsic_to_quat_outline(T a1, T a2, T a3) noexcept {
+  return extrinsic_to_quat<I, J, K>(a1, a2, a3);
+}
+
+/// What the public conversions call: on SIMD lanes where the build has them (float and
+/// double, euler_simd.hpp), else extrinsic_to_quat.
+template <int I, int J, int K, class T>
+ORIENT_DETAIL_ALWAYS_INLINE quat<T> euler_to_quat(T a1, T a2, T a3) noexcept {
+#if defined(ORIENT_DETAIL_EULER_SIMD)
+  // float with the table path (g++ targeting AVX-512) stays scalar code: a loop of it
+  // vectorizes over 16 conversions at a time, faster than the lanes of one.
+  if constexpr (std::is_same_v<T, double> ||
+                (std::is_same_v<T, float> && !ORIENT_DETAIL_CALL_FREE)) {
+    quat<T> q;
+    if (extrinsic_to_quat_simd<I, J, K>(a1, a2, a3, q)) return q;
+    return extrinsic_to_quat_outline<I, J, K>(a1, a2, a3);
+  }
+#endif
+  return extrinsic_to_quat<I, J, K>(a1, a2, a3);
+}
+
 /// Where a to_euler result sits relative to gimbal lock.
 enum class lock_state { none, at_low, at_high };
 
@@ -368,13 +393,13 @@ template <class T>
 quat<T> to_quat(const euler<T>& e, axes ax, frame f) noexcept {
   if (f == frame::world) {
     return detail::with_axes(ax, [&](auto i, auto j, auto k) {
-      return detail::extrinsic_to_quat<decltype(i)::value, decltype(j)::value, decltype(k)::value>(
+      return detail::euler_to_quat<decltype(i)::value, decltype(j)::value, decltype(k)::value>(
           e.first, e.second, e.third);
     });
   }
   // object abc (first, second, third) = world cba (third, second, first)
   return detail::with_axes(reversed(ax), [&](auto i, auto j, auto k) {
-    return detail::extrinsic_to_quat<decltype(i)::value, decltype(j)::value, decltype(k)::value>(
+    return detail::euler_to_quat<decltype(i)::value, decltype(j)::value, decltype(k)::value>(
         e.third, e.second, e.first);
   });
 }
@@ -468,8 +493,8 @@ euler<T> canonical(const euler<T>& e, axes ax) noexcept {
 /// which is GLM's yawPitchRoll(yaw, pitch, roll); object R = Rz(roll) Rx(pitch) Ry(yaw).
 template <class T>
 quat<T> to_quat(const rpy<T>& a, frame f = frame::world) noexcept {
-  return f == frame::world ? detail::extrinsic_to_quat<2, 0, 1>(a.roll, a.pitch, a.yaw)
-                           : detail::extrinsic_to_quat<1, 0, 2>(a.yaw, a.pitch, a.roll);
+  return f == frame::world ? detail::euler_to_quat<2, 0, 1>(a.roll, a.pitch, a.yaw)
+                           : detail::euler_to_quat<1, 0, 2>(a.yaw, a.pitch, a.roll);
 }
 /// The rotation matrix of roll, pitch, yaw (see to_quat(rpy, frame)).
 template <class T>
