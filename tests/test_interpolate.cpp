@@ -338,6 +338,53 @@ TYPED_TEST(Interpolate, NlerpEndpointsSignAndCorners) {
   }
 }
 
+// The public nlerp (SIMD lanes on x86-64) against the scalar code, which other targets
+// use: within 2 ulps per component (the sums of products are added in another order), the
+// same side at dot = ±0, the careful path for tiny, huge and zero inputs, NaN in NaN out.
+TYPED_TEST(Interpolate, NlerpMatchesTheScalarCode) {
+  using T = TypeParam;
+  orient_test::rng<T> r(513);
+  const long double e = orient_test::ulps(T(2));
+  const auto agree = [&](const quat<T>& a, const quat<T>& b, T t) {
+    const quat<T> n = orient::nlerp(a, b, t), g = orient::detail::nlerp_generic(a, b, t);
+    return std::fabs(static_cast<long double>(n.x) - g.x) <= e &&
+           std::fabs(static_cast<long double>(n.y) - g.y) <= e &&
+           std::fabs(static_cast<long double>(n.z) - g.z) <= e &&
+           std::fabs(static_cast<long double>(n.w) - g.w) <= e;
+  };
+  for (const pair_kind kind : kinds) {
+    for (int i = 0; i < 3000; ++i) {
+      const auto p = orient_test::make_pair(r, kind);
+      const T t = r.uniform(T(-1), T(2));
+      ASSERT_TRUE(agree(p.a, p.b, t)) << i;
+      // Inputs of different lengths only for t in [0, 1]: beyond, the sum can cancel, and
+      // then the order of the roundings decides more than 2 ulps.
+      const T u = r.uniform(T(0), T(1));
+      ASSERT_TRUE(agree(p.a * T(3), p.b * T(0.25), u)) << i;
+      // The careful path: |m|² below the normal range, so the products in dot(q0, q1) are
+      // subnormal, and its sign is firm only away from 0.
+      const T tiny = std::ldexp(T(1), std::numeric_limits<T>::min_exponent / 2 - 2);
+      if (std::fabs(dot(p.a, p.b)) > T(1e-3)) {
+        ASSERT_TRUE(agree(p.a * tiny, p.b * tiny, t)) << i;
+      }
+    }
+  }
+  // dot = −0 (every product −0) is not negative: q1 is not negated.
+  const T h = std::sqrt(T(0.5));
+  const quat<T> a = quat<T>::from_xyzw(h, T(0), h, T(0));
+  const quat<T> b = quat<T>::from_xyzw(T(-0.0), -h, T(-0.0), -h);
+  ASSERT_TRUE(std::signbit(dot(a, b)) && dot(a, b) == T(0));
+  EXPECT_TRUE(agree(a, b, T(0.25)));
+  EXPECT_GT(orient::nlerp(a, b, T(0.25)).x, T(0));
+  EXPECT_LT(orient::nlerp(a, b, T(0.75)).y, T(0));
+  EXPECT_TRUE(agree(quat<T>::from_xyzw(0, 0, 0, 0), quat<T>::from_xyzw(0, 0, 0, 0), T(0.5)));
+  EXPECT_EQ(orient::nlerp(quat<T>::from_xyzw(0, 0, 0, 0), quat<T>::from_xyzw(0, 0, 0, 0), T(0.5)),
+            quat<T>::identity());
+  const T nan = std::numeric_limits<T>::quiet_NaN();
+  EXPECT_TRUE(all_nan(orient::nlerp(a, quat<T>::from_xyzw(nan, 0, 0, 1), T(0.5))));
+  EXPECT_TRUE(all_nan(orient::nlerp(a, b, nan)));
+}
+
 // ---------------------------------------------------------------- slerp_fast
 
 TYPED_TEST(Interpolate, SlerpFastWorstErrorOverAMillionPairs) {

@@ -14,6 +14,7 @@
 
 #include "config.hpp"
 #include "detail/attributes.hpp"
+#include "detail/nlerp_simd.hpp"
 #include "quat.hpp"
 #include "scalar.hpp"
 
@@ -252,14 +253,12 @@ quat<T> slerp_long(const quat<T>& q0, const quat<T>& q1, detail::non_deduced_t<T
   return detail::great_circle(q0, dot(q0, q1) >= T(0) ? -q1 : q1, t);
 }
 
-/// Normalized linear interpolation along the shortest arc: normalize((1−t) q0 + t q1'),
-/// q1' = ±q1 as in slerp. Same path as slerp but not at constant speed (it runs fastest in
-/// the middle); cheaper. The sum is never zero for t in any range (its squared norm is at
-/// least 1/2 for unit inputs), so the result is unit and never NaN; q0 == −q1 gives q0.
-/// Inputs need not be unit (tiny and huge ones are rescaled, as by normalize; two zero
-/// inputs give the identity). NaN in, NaN out.
+namespace detail {
+/// nlerp for any T in plain scalar code (see nlerp below; nlerp_simd.hpp has the same
+/// formula on SIMD lanes, with the sums of four products in another order).
 template <class T>
-quat<T> nlerp(const quat<T>& q0, const quat<T>& q1, detail::non_deduced_t<T> t) noexcept {
+ORIENT_DETAIL_ALWAYS_INLINE quat<T> nlerp_generic(const quat<T>& q0, const quat<T>& q1,
+                                                  T t) noexcept {
   const T b = t * std::copysign(T(1), dot(q0, q1) + T(0));  // −t when dot < 0; no jump
   const T a = T(1) - t;
   const quat<T> m = quat<T>::from_xyzw(a * q0.x + b * q1.x, a * q0.y + b * q1.y,
@@ -267,8 +266,27 @@ quat<T> nlerp(const quat<T>& q0, const quat<T>& q1, detail::non_deduced_t<T> t) 
   const T n2 = norm_sq(m);
   // normalize(m) without its zero-input assertion (m is zero only for two zero inputs,
   // which give the identity): the range test in line, the careful path out of line.
-  if (detail::is_normal_length_sq(n2)) return detail::divide_by_length(m, n2);
-  return detail::normalize_slow(m);
+  if (is_normal_length_sq(n2)) return divide_by_length(m, n2);
+  return normalize_slow(m);
+}
+}  // namespace detail
+
+/// Normalized linear interpolation along the shortest arc: normalize((1−t) q0 + t q1'),
+/// q1' = ±q1 as in slerp. Same path as slerp but not at constant speed (it runs fastest in
+/// the middle); cheaper. The sum is never zero for t in any range (its squared norm is at
+/// least 1/2 for unit inputs), so the result is unit and never NaN; q0 == −q1 gives q0.
+/// Inputs need not be unit (tiny and huge ones are rescaled, as by normalize; two zero
+/// inputs give the identity). NaN in, NaN out. On x86-64, float and double run on SIMD
+/// lanes (detail/nlerp_simd.hpp: fewer instructions than the scalar code; the results can
+/// differ from it in the last bit).
+template <class T>
+ORIENT_DETAIL_ALWAYS_INLINE quat<T> nlerp(const quat<T>& q0, const quat<T>& q1,
+                                          detail::non_deduced_t<T> t) noexcept {
+#if defined(ORIENT_DETAIL_NLERP_SIMD)
+  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>)
+    return detail::nlerp_simd(q0, q1, t);
+#endif
+  return detail::nlerp_generic(q0, q1, t);
 }
 
 namespace detail {
