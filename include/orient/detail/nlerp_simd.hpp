@@ -37,19 +37,20 @@ ORIENT_DETAIL_ALWAYS_INLINE quat<float> nlerp_simd(const quat<float>& q0, const 
   const __m128 mm = _mm_mul_ps(m, m);
   const __m128 mm2 = _mm_add_ps(mm, _mm_movehl_ps(mm, mm));
   const float n2 = _mm_cvtss_f32(_mm_add_ss(mm2, _mm_shuffle_ps(mm2, mm2, 0x55)));
-  quat<float> r;
   if (is_normal_length_sq(n2)) {
+    quat<float> r;
     _mm_storeu_ps(&r.x, _mm_div_ps(m, _mm_set1_ps(sqrt_positive(n2))));  // as divide_by_length
     return r;
   }
-  _mm_storeu_ps(&r.x, m);
-  return normalize_slow(r);
+  quat<float> slow;  // not r: one local for both paths makes clang++ pass r through memory
+  _mm_storeu_ps(&slow.x, m);
+  return normalize_slow(slow);
 }
 
 ORIENT_DETAIL_ALWAYS_INLINE quat<double> nlerp_simd(const quat<double>& q0, const quat<double>& q1,
                                                     double t) noexcept {
   static_assert(sizeof(quat<double>) == 4 * sizeof(double));
-  quat<double> r;
+  quat<double> slow;  // as in the float version
 #if defined(__AVX2__) && defined(__FMA__)
   const __m256d a0 = _mm256_loadu_pd(&q0.x), a1 = _mm256_loadu_pd(&q1.x);
   const __m256d p = _mm256_mul_pd(a0, a1);
@@ -63,10 +64,11 @@ ORIENT_DETAIL_ALWAYS_INLINE quat<double> nlerp_simd(const quat<double>& q0, cons
       add_high_lane(_mm_add_pd(_mm256_castpd256_pd128(mm), _mm256_extractf128_pd(mm, 1)));
   if (is_normal_length_sq(n2)) {
     // The reciprocal and four products, as divide_by_length.
+    quat<double> r;
     _mm256_storeu_pd(&r.x, _mm256_mul_pd(m, _mm256_set1_pd(1.0 / sqrt_positive(n2))));
     return r;
   }
-  _mm256_storeu_pd(&r.x, m);
+  _mm256_storeu_pd(&slow.x, m);
 #else
   // [x, y] and [z, w] in two registers.
   const __m128d x0 = _mm_loadu_pd(&q0.x), z0 = _mm_loadu_pd(&q0.z);
@@ -79,14 +81,18 @@ ORIENT_DETAIL_ALWAYS_INLINE quat<double> nlerp_simd(const quat<double>& q0, cons
   const double n2 = add_high_lane(_mm_add_pd(_mm_mul_pd(mx, mx), _mm_mul_pd(mz, mz)));
   if (is_normal_length_sq(n2)) {
     const __m128d k = _mm_set1_pd(1.0 / sqrt_positive(n2));
+    quat<double> r;
     _mm_storeu_pd(&r.x, _mm_mul_pd(mx, k));
     _mm_storeu_pd(&r.z, _mm_mul_pd(mz, k));
     return r;
   }
-  _mm_storeu_pd(&r.x, mx);
-  _mm_storeu_pd(&r.z, mz);
+  _mm_storeu_pd(&slow.x, mx);
+  _mm_storeu_pd(&slow.z, mz);
 #endif
-  return normalize_slow(r);
+  // Read back component by component: a 32-byte quat comes back in memory, and clang++
+  // would otherwise pass the fast path's result through that memory too.
+  const quat<double> n = normalize_slow(slow);
+  return quat<double>::from_xyzw(n.x, n.y, n.z, n.w);
 }
 
 }  // namespace orient::detail
