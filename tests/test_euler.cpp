@@ -499,11 +499,11 @@ TEST(EulerFloat, BothHalfAnglePathsAllSequences) {
 // 12 sequences, float and double: random angles, ±0 and tiny ones, neighbours of multiples
 // of π, and angles up to the reduction's limit (|a/2| = 1e5). Beyond it, for infinity and
 // for NaN the lanes decline, and the public conversion's scalar code takes the angles.
-// Tolerance: float 2 ε (computed in double, rounded once per component), double the 4 ε of
-// the scalar code.
+// Tolerance: float 2 ε (computed in double, rounded once per component), double 3 ε
+// (measured 2.7 ε; the scalar code's bound is 4 ε).
 template <class T>
 long double lanes_tol() {
-  return std::is_same_v<T, float> ? ulps<T>(2) : to_quat_tol<T>();
+  return ulps<T>(std::is_same_v<T, float> ? 2 : 3);
 }
 template <class T>
 long double lanes_to_quat_worst() {
@@ -556,6 +556,32 @@ long double lanes_to_quat_worst() {
     }
   }
   return worst;
+}
+
+// The lanes' double sin and cos, within 0.7 ε of long double (absolute; measured 0.65 and
+// 0.63 ε, the rounding of the reduced argument included): random angles up to the
+// reduction's limit and the neighbours of multiples of π/2, where the reduced argument is
+// small.
+TEST(EulerLanes, SinCosWithinSevenTenthsOfEpsilon) {
+  orient_test::rng<double> r(92);
+  long double ws = 0, wc = 0;
+  const auto check = [&](double x) {
+    const detail::euler_lanes h = detail::sincos_lanes<double>(_mm256_set1_pd(x));
+    const long double xl = x;
+    ws = std::fmax(ws, std::fabs(_mm256_cvtsd_f64(h.s) - std::sin(xl)));
+    wc = std::fmax(wc, std::fabs(_mm256_cvtsd_f64(h.c) - std::cos(xl)));
+  };
+  for (int i = 0; i < 200000; ++i)
+    check(r.uniform(i % 2 == 0 ? -4.0 : -1e5, i % 2 == 0 ? 4.0 : 1e5));
+  for (int k = -2000; k <= 2000; ++k) {
+    const double x = k * 1.57079632679489661923;
+    for (double d : {-1e-9, 0.0, 1e-9}) check(std::nextafter(x, 0.0) + d);
+  }
+  const long double e = std::numeric_limits<double>::epsilon();
+  EXPECT_LE(ws, 0.7L * e);
+  EXPECT_LE(wc, 0.7L * e);
+  std::cout << "[measured] lanes sin " << static_cast<double>(ws / e) << " eps, cos "
+            << static_cast<double>(wc / e) << " eps\n";
 }
 
 TEST(EulerLanes, MatchLongDoubleAllSequences) {

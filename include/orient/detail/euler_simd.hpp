@@ -9,6 +9,8 @@
 /// the scalar code (one predictable branch for the three). float results are computed in
 /// double and rounded once per component.
 
+#include <iterator>
+
 #include "../quat.hpp"
 #include "attributes.hpp"
 #include "trig.hpp"
@@ -21,10 +23,13 @@ namespace orient::detail {
 
 /// c[0] u^(n−1) + ... + c[n−1] on four double lanes (eval_poly with multiply-adds; float
 /// coefficients are exact in double).
-template <class C, std::size_t n>
+/// With m < n, the first m coefficients only.
+template <std::size_t m = 0, class C, std::size_t n>
 ORIENT_DETAIL_ALWAYS_INLINE __m256d eval_poly_lanes(const C (&c)[n], __m256d u) noexcept {
+  constexpr std::size_t used = m == 0 ? n : m;
+  static_assert(used <= n);
   __m256d r = _mm256_set1_pd(static_cast<double>(c[0]));
-  for (std::size_t i = 1; i < n; ++i)
+  for (std::size_t i = 1; i < used; ++i)
     r = _mm256_fmadd_pd(r, u, _mm256_set1_pd(static_cast<double>(c[i])));
   return r;
 }
@@ -48,8 +53,34 @@ ORIENT_DETAIL_ALWAYS_INLINE euler_lanes sincos_lanes(__m256d x) noexcept {
   r = _mm256_fnmadd_pd(k, _mm256_set1_pd(P::pio2_2), r);          // exact
   r = _mm256_fnmadd_pd(k, _mm256_set1_pd(P::pio2_3), r);          // in [−π/4, π/4] + tiny
   const __m256d u = _mm256_mul_pd(r, r);
-  const __m256d sr = _mm256_mul_pd(r, eval_poly_lanes(trig_poly<T>::sin_c, u));
-  const __m256d cr = eval_poly_lanes(trig_poly<T>::cos_c, u);
+  // sin r = r + r u Q(u), the last coefficient being 1 in double: one rounding at the end
+  // (r · (1 + u Q(u)) rounds twice, up to 1 ε instead of 0.5).
+  constexpr std::size_t ns = std::size(trig_poly<T>::sin_c);
+  static_assert(static_cast<double>(trig_poly<T>::sin_c[ns - 1]) == 1.0);
+  const __m256d sr =
+      _mm256_fmadd_pd(_mm256_mul_pd(r, u), eval_poly_lanes<ns - 1>(trig_poly<T>::sin_c, u), r);
+  __m256d cr;
+  if constexpr (std::is_same_v<T, double>) {
+    // cos r = (1 − u/2) + u e + u² R(u) (the coefficient of u is −1/2 + e, e =
+    // cos_u_excess), with 1 − r²/2 carried exactly: its rounding error and that of r² go
+    // into the small terms, so the last add is the one rounding that counts, and e is
+    // kept unrounded (Horner's 1 + u (c + ...), with c = −1/2 − 1.1e-16 as stored,
+    // reaches 1.13 ulp on [0.7, 1]; this, 0.6).
+    constexpr std::size_t nc = std::size(trig_poly<double>::cos_c);
+    static_assert(trig_poly<double>::cos_c[nc - 1] == 1.0);
+    const __m256d one = _mm256_set1_pd(1.0), half = _mm256_set1_pd(0.5);
+    const __m256d u_low = _mm256_fmsub_pd(r, r, u);  // r² = u + u_low exactly
+    const __m256d hu = _mm256_mul_pd(half, u);
+    const __m256d w = _mm256_sub_pd(one, hu);
+    const __m256d w_error = _mm256_sub_pd(_mm256_sub_pd(one, w), hu);  // exact
+    const __m256d low = _mm256_fmadd_pd(_mm256_set1_pd(trig_poly<double>::cos_u_excess), u,
+                                        _mm256_fnmadd_pd(half, u_low, w_error));
+    const __m256d small = _mm256_fmadd_pd(
+        _mm256_mul_pd(u, u), eval_poly_lanes<nc - 2>(trig_poly<double>::cos_c, u), low);
+    cr = _mm256_add_pd(w, small);
+  } else {
+    cr = eval_poly_lanes(trig_poly<T>::cos_c, u);
+  }
   // The quadrant k mod 4 is in the low bits of `shifted`: bit 0 swaps sin and cos (blendv
   // reads the sign bit), bit 1 negates sin, bit 1 of k + 1 negates cos.
   const __m256i q = _mm256_castpd_si256(shifted);
