@@ -577,6 +577,10 @@ TEST(EulerLanes, SinCosWithinSevenTenthsOfEpsilon) {
     const double x = k * 1.57079632679489661923;
     for (double d : {-1e-9, 0.0, 1e-9}) check(std::nextafter(x, 0.0) + d);
   }
+  const detail::euler_lanes zero =
+      detail::sincos_lanes<double>(_mm256_setr_pd(-0.0, 0.0, -0.0, 0.0));
+  EXPECT_EQ(_mm256_movemask_pd(zero.s), 0x5);  // sin(±0) = ±0
+  EXPECT_EQ(_mm256_movemask_pd(zero.c), 0x0);
   const long double e = std::numeric_limits<double>::epsilon();
   EXPECT_LE(ws, 0.7L * e);
   EXPECT_LE(wc, 0.7L * e);

@@ -57,8 +57,10 @@ ORIENT_DETAIL_ALWAYS_INLINE euler_lanes sincos_lanes(__m256d x) noexcept {
   // (r · (1 + u Q(u)) rounds twice, up to 1 ε instead of 0.5).
   constexpr std::size_t ns = std::size(trig_poly<T>::sin_c);
   static_assert(static_cast<double>(trig_poly<T>::sin_c[ns - 1]) == 1.0);
-  const __m256d sr =
-      _mm256_fmadd_pd(_mm256_mul_pd(r, u), eval_poly_lanes<ns - 1>(trig_poly<T>::sin_c, u), r);
+  // r's sign bit put back: −0 + (+0) would give sin(−0) = +0 (sincos_quadrant does the same).
+  const __m256d sr = _mm256_or_pd(
+      _mm256_fmadd_pd(_mm256_mul_pd(r, u), eval_poly_lanes<ns - 1>(trig_poly<T>::sin_c, u), r),
+      _mm256_and_pd(r, _mm256_set1_pd(-0.0)));
   __m256d cr;
   if constexpr (std::is_same_v<T, double>) {
     // cos r = (1 − u/2) + u e + u² R(u) (the coefficient of u is −1/2 + e, e =

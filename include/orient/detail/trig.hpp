@@ -89,10 +89,13 @@ struct trig_poly<double> {
 
 /// c[0] u^(n−1) + ... + c[n−1] (Horner: the last step, 1 + u·(...), rounds once, which
 /// keeps sin and cos within an ε; Estrin-like splits measured up to 1.3 ε).
-template <class T, std::size_t n>
+/// With m < n, the first m coefficients only.
+template <std::size_t m = 0, class T, std::size_t n>
 constexpr T eval_poly(const T (&c)[n], T u) noexcept {
+  constexpr std::size_t used = m == 0 ? n : m;
+  static_assert(used <= n);
   T r = c[0];
-  for (std::size_t i = 1; i < n; ++i) r = r * u + c[i];
+  for (std::size_t i = 1; i < used; ++i) r = r * u + c[i];
   return r;
 }
 
@@ -203,15 +206,40 @@ sin_cos<T> sincos_libm(T x) noexcept {
   return {std::sin(x), std::cos(x)};
 }
 
-/// sin r and cos r shifted by quadrant·π/2, for r in [−π/4, π/4] (the polynomials).
+/// sin r and cos r shifted by quadrant·π/2, for r in [−π/4, π/4] (the polynomials). The
+/// quadrant's swap and signs work on the bits, with no branch: g++ 12 and clang++ 14
+/// compile selects here as jumps, 9 per Euler conversion, which angles that do not repeat
+/// mispredict (to_quat(rpy) at -O2 over 10⁶ random angles: float 25-28 -> 15-19 ns, double
+/// 30 -> 25-26 with g++; over 1,024 repeated ones, whose pattern the predictor learns,
+/// 3-10% slower with g++). A table of the two values instead would stop the AVX-512 loop
+/// of half_sincos_exact from vectorizing (5.7 -> 23 ns).
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE sin_cos<T> sincos_quadrant(T r, int quadrant) noexcept {
   using P = trig_poly<T>;
+  using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+  static_assert(sizeof(U) == sizeof(T));
   const T u = r * r;
-  const T sr = r * eval_poly(P::sin_c, u), cr = eval_poly(P::cos_c, u);
-  const bool odd = (quadrant & 1) != 0;
-  const T s0 = odd ? cr : sr, c0 = odd ? sr : cr;
-  return {(quadrant & 2) != 0 ? -s0 : s0, ((quadrant + 1) & 2) != 0 ? -c0 : c0};
+  // sin r = r + r u Q(u) (the last coefficient is 1 as stored): the last add is the one
+  // rounding that counts, where r · (1 + u Q(u)) rounds twice. The same operation count;
+  // r's sign bit is put back, since −0 + (+0) would make sin(−0) = +0 (sin r has r's sign
+  // on the interval, so nothing else changes).
+  constexpr std::size_t ns = sizeof(P::sin_c) / sizeof(T);
+  static_assert(P::sin_c[ns - 1] == T(1));
+  const T sr = r + (r * u) * eval_poly<ns - 1>(P::sin_c, u), cr = eval_poly(P::cos_c, u);
+  U bs, bc, br;
+  std::memcpy(&bs, &sr, sizeof bs);
+  std::memcpy(&bc, &cr, sizeof bc);
+  std::memcpy(&br, &r, sizeof br);
+  bs |= br & (U(1) << (8 * sizeof(U) - 1));
+  const U q = static_cast<U>(quadrant);
+  const U swap = (bs ^ bc) & (U(0) - (q & 1u));  // sin ↔ cos in odd quadrants
+  constexpr int to_sign = 8 * sizeof(U) - 2;     // bit 1 of q to the sign bit
+  bs ^= swap ^ ((q & 2u) << to_sign);            // −sin in quadrants 2, 3
+  bc ^= swap ^ (((q + 1u) & 2u) << to_sign);     // −cos in quadrants 1, 2
+  sin_cos<T> h;
+  std::memcpy(&h.s, &bs, sizeof bs);
+  std::memcpy(&h.c, &bc, sizeof bc);
+  return h;
 }
 
 /// sin x and cos x by the polynomial alone: reduced by π/2 in three parts, exact for |x| up
