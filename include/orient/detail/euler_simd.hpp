@@ -2,12 +2,13 @@
 /// Euler angles to a quaternion for one float or double triple on SIMD lanes, used by
 /// euler.hpp when the build targets AVX2 and FMA (-march=x86-64-v3, haswell or later,
 /// native on a recent x86-64). The three half angles sit in one register of doubles (float
-/// input too), are reduced by π/2 and go through the double sin and cos polynomials
-/// together, and the two quaternion products are lane-wise: about 40 vector instructions
-/// for the whole conversion, where the scalar code runs the reduction and both polynomials
-/// once per angle. Angles beyond the reduction's range (|a/2| > 1e5), infinity and NaN take
-/// the scalar code (one predictable branch for the three). float results are computed in
-/// double and rounded once per component.
+/// input too), are reduced by π/2 and go through the sin and cos polynomials of their type
+/// together, and the two quaternion products are lane-wise: about 85 instructions for the
+/// whole double conversion, loads and range check included (g++ -O3 -march=x86-64-v3),
+/// where the scalar code runs the reduction and both polynomials once per angle. Angles
+/// beyond the reduction's range (|a/2| > 1e5), infinity and NaN take the scalar code (one
+/// predictable branch for the three). float results are computed in double and rounded
+/// once per component.
 
 #include <iterator>
 

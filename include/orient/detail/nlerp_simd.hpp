@@ -19,24 +19,31 @@
 
 namespace orient::detail {
 
-/// Lane 0 of s + (s's lanes moved down): the last of the adds across lanes.
-ORIENT_DETAIL_ALWAYS_INLINE double add_high_lane(__m128d s) noexcept {
+/// The sum of the four lanes [x, y, z, w] as (x + z) + (y + w): of one float register, of
+/// one AVX double register, and of the double pairs [x, y] + [z, w].
+ORIENT_DETAIL_ALWAYS_INLINE float sum_lanes(__m128 v) noexcept {
+  const __m128 s = _mm_add_ps(v, _mm_movehl_ps(v, v));  // [x + z, y + w]
+  return _mm_cvtss_f32(_mm_add_ss(s, _mm_shuffle_ps(s, s, 0x55)));
+}
+ORIENT_DETAIL_ALWAYS_INLINE double sum_lanes(__m128d xy, __m128d zw) noexcept {
+  const __m128d s = _mm_add_pd(xy, zw);  // [x + z, y + w]
   return _mm_cvtsd_f64(_mm_add_sd(s, _mm_unpackhi_pd(s, s)));
 }
+#if defined(__AVX2__) && defined(__FMA__)
+ORIENT_DETAIL_ALWAYS_INLINE double sum_lanes(__m256d v) noexcept {
+  return sum_lanes(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
+}
+#endif
 
 ORIENT_DETAIL_ALWAYS_INLINE quat<float> nlerp_simd(const quat<float>& q0, const quat<float>& q1,
                                                    float t) noexcept {
   static_assert(sizeof(quat<float>) == 4 * sizeof(float));
   const __m128 a0 = _mm_loadu_ps(&q0.x), a1 = _mm_loadu_ps(&q1.x);
-  const __m128 p = _mm_mul_ps(a0, a1);
-  const __m128 p2 = _mm_add_ps(p, _mm_movehl_ps(p, p));  // [x + z, y + w]
-  const float d = _mm_cvtss_f32(_mm_add_ss(p2, _mm_shuffle_ps(p2, p2, 0x55)));
+  const float d = sum_lanes(_mm_mul_ps(a0, a1));
   const float b = t * std::copysign(1.0f, d + 0.0f);
   const __m128 m =
       _mm_add_ps(_mm_mul_ps(_mm_set1_ps(1.0f - t), a0), _mm_mul_ps(_mm_set1_ps(b), a1));
-  const __m128 mm = _mm_mul_ps(m, m);
-  const __m128 mm2 = _mm_add_ps(mm, _mm_movehl_ps(mm, mm));
-  const float n2 = _mm_cvtss_f32(_mm_add_ss(mm2, _mm_shuffle_ps(mm2, mm2, 0x55)));
+  const float n2 = sum_lanes(_mm_mul_ps(m, m));
   if (is_normal_length_sq(n2)) {
     quat<float> r;
     _mm_storeu_ps(&r.x, _mm_div_ps(m, _mm_set1_ps(sqrt_positive(n2))));  // as divide_by_length
@@ -53,15 +60,11 @@ ORIENT_DETAIL_ALWAYS_INLINE quat<double> nlerp_simd(const quat<double>& q0, cons
   quat<double> slow;  // as in the float version
 #if defined(__AVX2__) && defined(__FMA__)
   const __m256d a0 = _mm256_loadu_pd(&q0.x), a1 = _mm256_loadu_pd(&q1.x);
-  const __m256d p = _mm256_mul_pd(a0, a1);
-  const double d =
-      add_high_lane(_mm_add_pd(_mm256_castpd256_pd128(p), _mm256_extractf128_pd(p, 1)));
+  const double d = sum_lanes(_mm256_mul_pd(a0, a1));
   const double b = t * std::copysign(1.0, d + 0.0);
   const __m256d m =
       _mm256_fmadd_pd(_mm256_set1_pd(b), a1, _mm256_mul_pd(_mm256_set1_pd(1.0 - t), a0));
-  const __m256d mm = _mm256_mul_pd(m, m);
-  const double n2 =
-      add_high_lane(_mm_add_pd(_mm256_castpd256_pd128(mm), _mm256_extractf128_pd(mm, 1)));
+  const double n2 = sum_lanes(_mm256_mul_pd(m, m));
   if (is_normal_length_sq(n2)) {
     // The reciprocal and four products, as divide_by_length.
     quat<double> r;
@@ -73,12 +76,12 @@ ORIENT_DETAIL_ALWAYS_INLINE quat<double> nlerp_simd(const quat<double>& q0, cons
   // [x, y] and [z, w] in two registers.
   const __m128d x0 = _mm_loadu_pd(&q0.x), z0 = _mm_loadu_pd(&q0.z);
   const __m128d x1 = _mm_loadu_pd(&q1.x), z1 = _mm_loadu_pd(&q1.z);
-  const double d = add_high_lane(_mm_add_pd(_mm_mul_pd(x0, x1), _mm_mul_pd(z0, z1)));
+  const double d = sum_lanes(_mm_mul_pd(x0, x1), _mm_mul_pd(z0, z1));
   const double b = t * std::copysign(1.0, d + 0.0);
   const __m128d av = _mm_set1_pd(1.0 - t), bv = _mm_set1_pd(b);
   const __m128d mx = _mm_add_pd(_mm_mul_pd(av, x0), _mm_mul_pd(bv, x1));
   const __m128d mz = _mm_add_pd(_mm_mul_pd(av, z0), _mm_mul_pd(bv, z1));
-  const double n2 = add_high_lane(_mm_add_pd(_mm_mul_pd(mx, mx), _mm_mul_pd(mz, mz)));
+  const double n2 = sum_lanes(_mm_mul_pd(mx, mx), _mm_mul_pd(mz, mz));
   if (is_normal_length_sq(n2)) {
     const __m128d k = _mm_set1_pd(1.0 / sqrt_positive(n2));
     quat<double> r;

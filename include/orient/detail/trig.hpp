@@ -71,14 +71,14 @@ struct trig_poly<double> {
                                       2.7557313494322696815e-06,  -0.000198412698290586893367,
                                       0.00833333333332101166742,  -0.166666666666666204747,
                                       0.999999999999999997127};
+  // The coefficient of u in cos_c is −1/2 plus this as fitted; cos_c holds it rounded, to
+  // −1/2 − 1.1e-16, the larger part of the cos polynomial's error. Code that adds −u/2
+  // exactly can add u times this instead.
+  static constexpr double cos_u_excess = -5.7896e-17;
   static constexpr double cos_c[8] = {-1.13667818879329083304e-11, 2.08759822350304497207e-09,
                                       -2.75573176797328874604e-07, 2.48015873097446587617e-05,
                                       -0.0013888888888936785871,   0.0416666666666675447225,
-                                      -0.500000000000000057896,    1.00000000000000000087};
-  // cos_c[6] (the coefficient of u) as fitted is −1/2 plus this; the double above rounds
-  // it to −1/2 − 1.1e-16, the larger part of the cos polynomial's error. Code that adds
-  // −u/2 exactly can add u times this instead.
-  static constexpr double cos_u_excess = -5.7896e-17;
+                                      -0.5 + cos_u_excess,         1.00000000000000000087};
   // π/2 in three 33-bit parts (fdlibm): k · part is exact for |k| < 2^20.
   static constexpr double pio2_1 = 1.57079632673412561417e+00;
   static constexpr double pio2_2 = 6.07710050630396597660e-11;
