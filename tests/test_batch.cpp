@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <iostream>
@@ -27,8 +28,8 @@ using orient::vec3;
 
 template <class T>
 struct tol;
-// rotate: the batch paths differ from q * v only by FMA contraction; componentwise,
-// relative to |v|.
+// rotate: the batch paths differ from q * v only by rounding (FMA contraction; the
+// many-by-one lanes turn by to_mat3(q), the same linear map); componentwise, relative to |v|.
 // slerp: batch vs orient::slerp, and batch vs a long-double reference, as the angle of
 // the rotation between the results (radians). Measured worst cases over these inputs and
 // over 10⁶ pairs in bench/accuracy.cpp (AVX2 path): float 3.6e-7, double 5.9e-16.
@@ -207,6 +208,41 @@ TYPED_TEST(Batch, RotateManyByOneMatchesScalar) {
         ASSERT_TRUE(orient_test::near(soa_out.get(i), expect, tl)) << "soa n=" << n << " i=" << i;
       }
       EXPECT_EQ(out[n], sentinel) << "wrote past n=" << n;
+    }
+  }
+}
+
+// The many-by-one lanes of AVX-512 work on the interleaved scalars (a vector's three
+// scalars can sit in two registers): a non-finite vector, at register and block seams
+// too, gives a non-finite result and leaves every other vector's result alone.
+TYPED_TEST(Batch, RotateManyByOneKeepsEachVectorToItself) {
+  using T = TypeParam;
+  const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+  orient_test::rng<T> r(27);
+  for (batch_path path : paths) {
+    for (std::size_t n : {std::size_t(40), std::size_t(47)}) {
+      std::vector<vec3<T>> in;
+      for (std::size_t i = 0; i < n; ++i) in.push_back(r.vec3(T(10)));
+      const std::size_t bad[] = {2, 5, 10, 21, 26, n - 1};
+      in[2].y = nan, in[5].x = inf, in[10].z = nan, in[21].y = -inf, in[26].x = nan;
+      in[n - 1].z = inf;
+      const quat<T> q = r.unit_quat();
+      std::vector<vec3<T>> out(n);
+      orient::rotate(q, in.data(), out.data(), n, path);
+      orient::vec3_soa<T> soa_in(in.data(), n), soa_out(n);
+      orient::rotate(q, soa_in, soa_out, path);
+      for (std::size_t i = 0; i < n; ++i) {
+        const vec3<T> got[2] = {out[i], soa_out.get(i)};
+        for (const vec3<T>& g : got) {
+          if (std::find(std::begin(bad), std::end(bad), i) != std::end(bad)) {
+            EXPECT_FALSE(std::isfinite(g.x) || std::isfinite(g.y) || std::isfinite(g.z))
+                << "n=" << n << " i=" << i;
+          } else {
+            EXPECT_TRUE(orient_test::near(g, q * in[i], tol<T>::rotate * orient::length(in[i])))
+                << "n=" << n << " i=" << i;
+          }
+        }
+      }
     }
   }
 }

@@ -15,13 +15,14 @@
 /// already target AVX2; and, when the build itself targets AVX-512 (__AVX512F__, e.g.
 /// -march=native on a CPU that has it), the same kernels on 16 float or 8 double lanes.
 /// batch_path::scalar forces the portable loop, batch_path::avx2 the 256-bit kernels.
-/// Results of the paths differ only by rounding: rotate by FMA contraction (a few ulps of
-/// |v|), slerp and slerp_fast within their documented bounds below. No alignment is assumed; out
-/// may be the same array as the input it replaces (in == out), other overlaps are not allowed. n =
-/// 0 does nothing.
+/// Results of the paths differ only by rounding: rotate by FMA contraction, and the lanes of
+/// rotate(q, in, out, n) turn by to_mat3(q), the same linear map as q * v (a few ulps of |v|,
+/// tested to 8 ε), slerp and slerp_fast within their documented bounds below. No alignment is
+/// assumed; out may be the same array as the input it replaces (in == out), other overlaps are not
+/// allowed. n = 0 does nothing.
 ///
 /// Conventions are those of quat.hpp and interpolate.hpp: rotate assumes unit quaternions
-/// (a non-unit q scales the result by |q|²); slerp negates b when dot(a, b) < 0 (strictly),
+/// (as q * v, a non-unit q does not give a turn); slerp negates b when dot(a, b) < 0 (strictly),
 /// t = 0 gives a and t = 1 gives ±b bit for bit, t outside [0, 1] extrapolates along the
 /// same great circle. When dot(a, b) is exactly 0 both arcs are shortest; a build with FMA
 /// contraction (-march with FMA) may round the scalar path's dot to either sign there.
@@ -35,6 +36,7 @@
 #include <vector>
 
 #include "config.hpp"
+#include "convert.hpp"
 #include "interpolate.hpp"
 #include "quat.hpp"
 #include "vec.hpp"
@@ -359,15 +361,16 @@ struct v4 {
   V x, y, z, w;
 };
 
-/// q * v on lanes: v + w t + u × t with t = 2 u × v (quat.hpp's formula, fused).
+/// q * v on lanes: quat.hpp's v + 2w(u×v) + 2u×(u×v) as v + 2 (w t + u × t) with
+/// t = u × v, fused: 18 operations (the doubling folded into the last multiply-add).
 template <class V>
 ORIENT_DETAIL_AVX2 inline v3<V> rotate_lanes(const v4<V>& q, const v3<V>& v) noexcept {
   const V tx = fms(q.y, v.z, q.z * v.y), ty = fms(q.z, v.x, q.x * v.z),
           tz = fms(q.x, v.y, q.y * v.x);
-  const V tx2 = tx + tx, ty2 = ty + ty, tz2 = tz + tz;
-  return {fma(q.w, tx2, v.x) + fms(q.y, tz2, q.z * ty2),
-          fma(q.w, ty2, v.y) + fms(q.z, tx2, q.x * tz2),
-          fma(q.w, tz2, v.z) + fms(q.x, ty2, q.y * tx2)};
+  const V two = splat(typename V::scalar(2), V{});
+  return {fma(two, fma(q.w, tx, fms(q.y, tz, q.z * ty)), v.x),
+          fma(two, fma(q.w, ty, fms(q.z, tx, q.x * tz)), v.y),
+          fma(two, fma(q.w, tz, fms(q.x, ty, q.y * tx)), v.z)};
 }
 
 template <class T, std::size_t n, class V>
@@ -583,6 +586,46 @@ ORIENT_DETAIL_AVX2 inline void store_aos(quat<double>* p, const v4<f64x4>& q) no
 template <class V, class T>
 ORIENT_DETAIL_AVX2 inline v4<V> splat_quat(const quat<T>& q) noexcept {
   return {splat(q.x, V{}), splat(q.y, V{}), splat(q.z, V{}), splat(q.w, V{})};
+}
+
+/// One matrix with each entry in every lane (columns, as mat3).
+template <class V>
+struct m3 {
+  v3<V> c[3];
+};
+template <class V, class T>
+ORIENT_DETAIL_AVX2 inline v3<V> splat_vec3(const vec3<T>& v) noexcept {
+  return {splat(v.x, V{}), splat(v.y, V{}), splat(v.z, V{})};
+}
+template <class V, class T>
+ORIENT_DETAIL_AVX2 inline m3<V> splat_mat(const mat3<T>& m) noexcept {
+  return {{splat_vec3<V>(m.c[0]), splat_vec3<V>(m.c[1]), splat_vec3<V>(m.c[2])}};
+}
+/// m * v on lanes, column 0 first as mat3's operator*: 3 products and 6 multiply-adds.
+/// The many-vectors-by-one-q loops turn by to_mat3(q) this way: 9 operations per vector
+/// where rotate_lanes takes 18, the same rotation (v + 2w(u×v) + 2u×(u×v) is the matrix
+/// I + 2w[u]× + 2(uuᵀ − |u|²I) = to_mat3(q), for any q), rounded differently.
+template <class V>
+ORIENT_DETAIL_AVX2 inline v3<V> mul_lanes(const m3<V>& m, const v3<V>& v) noexcept {
+  return {fma(m.c[2].x, v.z, fma(m.c[1].x, v.y, m.c[0].x * v.x)),
+          fma(m.c[2].y, v.z, fma(m.c[1].y, v.y, m.c[0].y * v.x)),
+          fma(m.c[2].z, v.z, fma(m.c[1].z, v.y, m.c[0].z * v.x))};
+}
+
+/// rotate1's array-of-structs step, L vectors turned by one matrix: moved to lanes,
+/// multiplied and moved back. (The AVX-512 lanes below work on the interleaved scalars.)
+template <class V>
+struct aos_rotation {
+  m3<V> m;
+};
+template <class V, class T>
+ORIENT_DETAIL_AVX2 inline aos_rotation<V> make_aos_rotation(const mat3<T>& m, V) noexcept {
+  return {splat_mat<V>(m)};
+}
+template <class V, class T>
+ORIENT_DETAIL_AVX2 inline void rotate_aos_block(const aos_rotation<V>& r, const vec3<T>* in,
+                                                vec3<T>* out) noexcept {
+  store_aos(out, mul_lanes(r.m, load_aos(in, V{})));
 }
 
 #if ORIENT_DETAIL_HAS_AVX512_PATH
@@ -801,6 +844,115 @@ inline void store_aos(quat<double>* p, const v4<f64x8>& q) noexcept {
   _mm512_storeu_pd(scalars<double>(p, 16), permute2(xy1, q0, zw1));
   _mm512_storeu_pd(scalars<double>(p, 24), permute2(xy1, q1, zw1));
 }
+
+/// rotate1 on the interleaved scalars of L vectors (three registers), with no move to
+/// lanes and back. Output scalar p, component p mod 3 of vector p / 3, is
+/// Σ_k m(p mod 3, k) · in[p − p mod 3 + k]: for each output register and each k one permute
+/// gathers the sources from two neighbouring input registers (in double, one case needs a
+/// masked permute from the third), and the coefficients are per-lane constants. 9 permutes
+/// (10 in double) and 9 arithmetic operations, where moving to lanes and back takes 6
+/// permutes, 12 blends and then 9 arithmetic operations.
+template <class I, std::size_t L>
+struct aos_sources {
+  I i[L];             // into registers first, first + 1 (a two-source permute)
+  std::size_t first;  // 0 or 1
+  unsigned third;     // lanes whose source is in register first + 2 instead
+};
+template <class I, std::size_t L>
+constexpr aos_sources<I, L> aos_sources_of(std::size_t r, std::size_t k) noexcept {
+  aos_sources<I, L> s{};
+  const std::size_t p0 = L * r, lowest = p0 - p0 % 3 + k;
+  s.first = lowest / L > 1 ? 1 : lowest / L;
+  for (std::size_t l = 0; l < L; ++l) {
+    const std::size_t p = p0 + l, src = p - p % 3 + k - L * s.first;
+    s.i[l] = static_cast<I>(src);  // a permute reads the low bits: src - 2 L for the third
+    if (src >= 2 * L) s.third |= 1u << l;
+  }
+  return s;
+}
+inline __m512 permute1_merge(__m512 src, unsigned lanes, __m512 a,
+                             const std::int32_t (&i)[16]) noexcept {
+  return _mm512_mask_permutexvar_ps(src, static_cast<__mmask16>(lanes), indices(i), a);
+}
+inline __m512d permute1_merge(__m512d src, unsigned lanes, __m512d a,
+                              const std::int64_t (&i)[8]) noexcept {
+  return _mm512_mask_permutexvar_pd(src, static_cast<__mmask8>(lanes), indices(i), a);
+}
+template <class V>
+struct index_of;
+template <>
+struct index_of<f32x16> {
+  using type = std::int32_t;
+};
+template <>
+struct index_of<f64x8> {
+  using type = std::int64_t;
+};
+
+/// c[r][k], lane l: m((L r + l) mod 3, k), the coefficient of source k in output register r.
+template <class V>
+struct interleaved_rotation {
+  V c[3][3];
+};
+template <class I, std::size_t L>
+struct lane_indices {
+  I i[L];
+};
+/// Where c[r][k]'s lanes are among the matrix entries in column order.
+template <class I, std::size_t L>
+constexpr lane_indices<I, L> coefficient_indices(std::size_t r, std::size_t k) noexcept {
+  lane_indices<I, L> s{};
+  for (std::size_t l = 0; l < L; ++l) s.i[l] = static_cast<I>(3 * k + (L * r + l) % 3);
+  return s;
+}
+template <std::size_t R, std::size_t K, class V>
+inline V interleaved_coefficient(V lo, V hi) noexcept {
+  static constexpr lane_indices<typename index_of<V>::type, V::n> s =
+      coefficient_indices<typename index_of<V>::type, V::n>(R, K);
+  return {permute2(lo.v, s.i, hi.v)};
+}
+template <class V, class T>
+inline interleaved_rotation<V> make_interleaved_rotation(const mat3<T>& m) noexcept {
+  const T e[2 * V::n] = {m(0, 0), m(1, 0), m(2, 0), m(0, 1), m(1, 1),
+                         m(2, 1), m(0, 2), m(1, 2), m(2, 2)};  // column order, then zeros
+  const V lo = load(e, V{}), hi = load(e + V::n, V{});
+  return {{{interleaved_coefficient<0, 0>(lo, hi), interleaved_coefficient<0, 1>(lo, hi),
+            interleaved_coefficient<0, 2>(lo, hi)},
+           {interleaved_coefficient<1, 0>(lo, hi), interleaved_coefficient<1, 1>(lo, hi),
+            interleaved_coefficient<1, 2>(lo, hi)},
+           {interleaved_coefficient<2, 0>(lo, hi), interleaved_coefficient<2, 1>(lo, hi),
+            interleaved_coefficient<2, 2>(lo, hi)}}};
+}
+inline interleaved_rotation<f32x16> make_aos_rotation(const mat3<float>& m, f32x16) noexcept {
+  return make_interleaved_rotation<f32x16>(m);
+}
+inline interleaved_rotation<f64x8> make_aos_rotation(const mat3<double>& m, f64x8) noexcept {
+  return make_interleaved_rotation<f64x8>(m);
+}
+template <std::size_t R, std::size_t K, class V>
+inline V interleaved_sources(const V (&in)[3]) noexcept {
+  static constexpr aos_sources<typename index_of<V>::type, V::n> s =
+      aos_sources_of<typename index_of<V>::type, V::n>(R, K);
+  V x{permute2(in[s.first].v, s.i, in[s.first + 1].v)};
+  if constexpr (s.third != 0) x.v = permute1_merge(x.v, s.third, in[s.first + 2].v, s.i);
+  return x;
+}
+template <std::size_t R, class V>
+inline V interleaved_row(const interleaved_rotation<V>& m, const V (&in)[3]) noexcept {
+  return fma(
+      m.c[R][2], interleaved_sources<R, 2>(in),
+      fma(m.c[R][1], interleaved_sources<R, 1>(in), m.c[R][0] * interleaved_sources<R, 0>(in)));
+}
+template <class V, class T>
+inline void rotate_aos_block(const interleaved_rotation<V>& m, const vec3<T>* in,
+                             vec3<T>* out) noexcept {
+  constexpr std::size_t L = V::n;
+  const V v[3] = {load(scalars<T>(in, 0), V{}), load(scalars<T>(in, L), V{}),
+                  load(scalars<T>(in, 2 * L), V{})};
+  const V o0 = interleaved_row<0>(m, v), o1 = interleaved_row<1>(m, v),
+          o2 = interleaved_row<2>(m, v);
+  store(scalars<T>(out, 0), o0), store(scalars<T>(out, L), o1), store(scalars<T>(out, 2 * L), o2);
+}
 #endif  // ORIENT_DETAIL_HAS_AVX512_PATH
 
 /// Four SoA arrays (x, y, z, w) at element i to lanes, and back.
@@ -821,18 +973,18 @@ template <class V, class T>
 ORIENT_DETAIL_AVX2 void rotate1_soa_simd(const quat<T>& q, const T* x, const T* y, const T* z,
                                          T* ox, T* oy, T* oz, std::size_t n) noexcept {
   constexpr std::size_t L = V::n;
-  const v4<V> qq = splat_quat<V>(q);
+  const m3<V> rm = splat_mat<V>(to_mat3(q));
   std::size_t i = 0;
   if (n >= L) {  // the next block loaded before this one is stored (see rotate_soa_simd)
     v3<V> v{load(x, V{}), load(y, V{}), load(z, V{})};
     for (; i + 2 * L <= n; i += L) {
       const std::size_t j = i + L;
       const v3<V> vn{load(x + j, V{}), load(y + j, V{}), load(z + j, V{})};
-      const v3<V> r = rotate_lanes(qq, v);
+      const v3<V> r = mul_lanes(rm, v);
       store(ox + i, r.x), store(oy + i, r.y), store(oz + i, r.z);
       v = vn;
     }
-    const v3<V> r = rotate_lanes(qq, v);
+    const v3<V> r = mul_lanes(rm, v);
     store(ox + i, r.x), store(oy + i, r.y), store(oz + i, r.z);
     i += L;
   }
@@ -841,7 +993,7 @@ ORIENT_DETAIL_AVX2 void rotate1_soa_simd(const quat<T>& q, const T* x, const T* 
   const std::size_t m = n - i;
   std::memcpy(bx, x + i, m * sizeof(T)), std::memcpy(by, y + i, m * sizeof(T)),
       std::memcpy(bz, z + i, m * sizeof(T));
-  const v3<V> r = rotate_lanes(qq, v3<V>{load(bx, V{}), load(by, V{}), load(bz, V{})});
+  const v3<V> r = mul_lanes(rm, v3<V>{load(bx, V{}), load(by, V{}), load(bz, V{})});
   store(bx, r.x), store(by, r.y), store(bz, r.z);
   std::memcpy(ox + i, bx, m * sizeof(T)), std::memcpy(oy + i, by, m * sizeof(T)),
       std::memcpy(oz + i, bz, m * sizeof(T));
@@ -887,13 +1039,13 @@ template <class V, class T>
 ORIENT_DETAIL_AVX2 void rotate1_aos_simd(const quat<T>& q, const vec3<T>* in, vec3<T>* out,
                                          std::size_t n) noexcept {
   constexpr std::size_t L = V::n;
-  const v4<V> qq = splat_quat<V>(q);
+  const auto m = make_aos_rotation(to_mat3(q), V{});
   std::size_t i = 0;
-  for (; i + L <= n; i += L) store_aos(out + i, rotate_lanes(qq, load_aos(in + i, V{})));
+  for (; i + L <= n; i += L) rotate_aos_block(m, in + i, out + i);
   if (i == n) return;
   vec3<T> buf[L] = {};
   std::memcpy(static_cast<void*>(buf), in + i, (n - i) * sizeof(vec3<T>));
-  store_aos(buf, rotate_lanes(qq, load_aos(buf, V{})));
+  rotate_aos_block(m, buf, buf);
   std::memcpy(static_cast<void*>(out + i), buf, (n - i) * sizeof(vec3<T>));
 }
 
@@ -1033,7 +1185,7 @@ bool run_simd(batch_path p, F&& f) noexcept {
 // ---- array-of-structs entry points ----
 
 /// out[i] = q * in[i] for i < n: n vectors turned by one unit quaternion (08-60).
-/// Precision: as q * v (a few ulps of |v|); the paths differ by FMA rounding only.
+/// Precision: as q * v (a few ulps of |v|); the SIMD paths turn by to_mat3(q), the same map.
 template <class T>
 void rotate(const quat<T>& q, const vec3<T>* in, vec3<T>* out, std::size_t n,
             batch_path path = batch_path::automatic) noexcept {

@@ -105,7 +105,8 @@ constexpr bool operator!=(const quat<T>& a, const quat<T>& b) noexcept {
 
 /// Rotates v by a unit quaternion: the vector part of q [0, v] q⁻¹ (08-60), computed as
 /// v + 2w(u×v) + 2u×(u×v) = v + w t + u×t with t = 2 u×v. Assumes |q| = 1, as GLM's does;
-/// for a non-unit q the result is scaled by |q|² (normalize first).
+/// for q = s q̂ with s = |q| ≠ 1 the result is v + s²(q̂ * v − v), not a turn of v (normalize
+/// first).
 template <class T>
 constexpr vec3<T> operator*(const quat<T>& q, vec3<T> v) noexcept {
   const vec3<T> u{q.x, q.y, q.z};
