@@ -4,9 +4,12 @@
 //   to_quat(rpy, world) vs glm::quat(vec3(a, b, c))  GLM's only Euler -> quaternion (xyz
 //                       sequence; the same work: three half-angle sin/cos and a product)
 //   to_rpy(q, world)    vs glm::eulerAngles(q)   GLM's quaternion -> Euler (xyz sequence)
+//   to_quat_rpy.batch_* the batch to_quat(rpy*, quat*, n) of orient/batch.hpp, vs the same
+//                       GLM loop
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <orient/batch.hpp>
 #include <orient/convert.hpp>
 #include <orient/euler.hpp>
 
@@ -77,6 +80,20 @@ void register_convert() {
     std::vector<q_t> out(n);
     run(s, out, [&] {
       for (std::size_t i = 0; i < n; ++i) out[i] = orient::to_quat(m.e[i], orient::frame::world);
+    });
+  });
+  // The batch conversion (orient/batch.hpp) on the same angles: automatic path, and the
+  // scalar path forced (a loop of the scalar function).
+  add("to_quat_rpy.batch_aos", ty, "orient", [](benchmark::State& s, std::size_t n) {
+    const matrices<T>& m = mats<T>(n);
+    std::vector<q_t> out(n);
+    run(s, out, [&] { orient::to_quat(m.e.data(), out.data(), n, orient::frame::world); });
+  });
+  add("to_quat_rpy.batch_scalar", ty, "orient", [](benchmark::State& s, std::size_t n) {
+    const matrices<T>& m = mats<T>(n);
+    std::vector<q_t> out(n);
+    run(s, out, [&] {
+      orient::to_quat(m.e.data(), out.data(), n, orient::frame::world, orient::batch_path::scalar);
     });
   });
   add("to_quat_rpy", ty, "glm", [](benchmark::State& s, std::size_t n) {

@@ -11,13 +11,17 @@
 #include <cmath>
 #include <cstddef>
 #include <iostream>
+#include <iterator>
 #include <limits>
 #include <orient/batch.hpp>
+#include <orient/euler.hpp>
 #include <orient/interpolate.hpp>
 #include <orient/quat.hpp>
+#include <type_traits>
 #include <vector>
 
 #include "support/approx.hpp"
+#include "support/euler_cases.hpp"
 #include "support/random.hpp"
 
 namespace {
@@ -242,6 +246,112 @@ TYPED_TEST(Batch, RotateManyByOneKeepsEachVectorToItself) {
                 << "n=" << n << " i=" << i;
           }
         }
+      }
+    }
+  }
+}
+
+// Euler angles to quaternions, every path, all 12 sequences and both frames, and the rpy
+// entry point, against std::sin/cos in long double, as the angle of the rotation between
+// result and reference. Any path: the scalar function's bounds (4 ε); the SIMD lanes:
+// those of euler.hpp's own lanes (float 2 ε, double 3 ε; measured here below 1.3 ε).
+// Angles: random in [−7, 7], ±0, multiples of π/2, tiny, up to the lanes' limit (|a/2| ≤
+// 1e5); past it in the next test.
+template <class T>
+long double euler_angle_error(const quat<T>& q, const orient::euler<T>& e, orient::axes ax,
+                              orient::frame f) {
+  const quat<long double> ref =
+      orient::to_quat(orient::euler<long double>(e.first, e.second, e.third), ax, f);
+  const quat<long double> ql = quat<long double>::from_xyzw(q.x, q.y, q.z, q.w);
+  return 2 * std::fmin(orient::norm(ql - ref), orient::norm(ql + ref));
+}
+template <class T>
+bool runs_lanes(batch_path path) {
+  return !std::is_same_v<T, long double> && path != batch_path::scalar &&
+         orient::active_batch_path() != batch_path::scalar;
+}
+/// n triples: random in [−7, 7] and, every 7th angle, a special value; with `beyond`, also
+/// angles past the lanes' limit (their blocks take the scalar function and its bound).
+template <class T>
+std::vector<orient::euler<T>> euler_inputs(std::size_t n, bool beyond) {
+  orient_test::rng<T> r(28);
+  const T special[] = {
+      T(0),     -T(0),     orient::pi_v<T> / 2, -orient::pi_v<T>, 3 * orient::pi_v<T>,
+      T(1e-30), T(-1.9e5), T(1.99e5),           T(2.0002e5),      T(-1e30)};
+  const std::size_t specials = beyond ? std::size(special) : std::size(special) - 2;
+  std::vector<orient::euler<T>> e(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto pick = [&](std::size_t k) {
+      return (i + k) % 7 == 0 ? special[(i / 7 + k) % specials] : r.uniform(-7, 7);
+    };
+    e[i] = {pick(0), pick(1), pick(2)};
+  }
+  return e;
+}
+
+TYPED_TEST(Batch, EulerToQuatMatchesLongDouble) {
+  using T = TypeParam;
+  const long double e = std::numeric_limits<T>::epsilon();
+  const long double any_tol = std::is_same_v<T, long double> ? 64 * e : 4 * e;
+  const long double lanes_tol = std::is_same_v<T, float> ? 2 * e : 3 * e;
+  const std::vector<orient::euler<T>> in = euler_inputs<T>(1017, false);
+  long double worst = 0;
+  for (batch_path path : paths) {
+    const long double tl = runs_lanes<T>(path) ? lanes_tol : any_tol;
+    for (std::size_t n : {std::size_t(0), std::size_t(1), std::size_t(7), std::size_t(9),
+                          std::size_t(17), std::size_t(1017)}) {
+      for (orient::axes ax : orient_test::all_axes) {
+        for (orient::frame f : {orient::frame::world, orient::frame::object}) {
+          const quat<T> sentinel = quat<T>::from_xyzw(T(7), T(7), T(7), T(7));
+          std::vector<quat<T>> out(n + 1, sentinel);
+          orient::to_quat(in.data(), out.data(), n, ax, f, path);
+          for (std::size_t i = 0; i < n; ++i) {
+            const long double err = euler_angle_error(out[i], in[i], ax, f);
+            if (runs_lanes<T>(path)) worst = std::fmax(worst, err);
+            ASSERT_LE(err, tl) << "n=" << n << " i=" << i << " axes=" << static_cast<int>(ax)
+                               << " object=" << (f == orient::frame::object);
+          }
+          EXPECT_EQ(out[n], sentinel) << "wrote past n=" << n;
+        }
+      }
+      // rpy: euler with axes::zxy
+      std::vector<orient::rpy<T>> r(n);
+      for (std::size_t i = 0; i < n; ++i) r[i] = orient::to_rpy(in[i]);
+      for (orient::frame f : {orient::frame::world, orient::frame::object}) {
+        std::vector<quat<T>> out(n);
+        orient::to_quat(r.data(), out.data(), n, f, path);
+        for (std::size_t i = 0; i < n; ++i)
+          ASSERT_LE(euler_angle_error(out[i], in[i], orient::axes::zxy, f), tl) << "rpy i=" << i;
+      }
+    }
+  }
+  if (worst > 0)
+    std::cout << "[measured] batch euler -> quat lanes: " << static_cast<double>(worst / e)
+              << " eps\n";
+}
+
+// A block of conversions with infinity, NaN or an angle past the lanes' limit goes through
+// the scalar function: NaN out for NaN and infinity, the other conversions within the
+// scalar function's bound.
+TYPED_TEST(Batch, EulerToQuatNonFiniteGivesNaNInItsPlace) {
+  using T = TypeParam;
+  const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();
+  std::vector<orient::euler<T>> in = euler_inputs<T>(45, true);
+  in[3].second = nan, in[20].first = inf, in[44].third = -inf;
+  const long double e = std::numeric_limits<T>::epsilon();
+  const long double tl = std::is_same_v<T, long double> ? 64 * e : 4 * e;
+  for (batch_path path : paths) {
+    std::vector<quat<T>> out(in.size());
+    orient::to_quat(in.data(), out.data(), in.size(), orient::axes::yzx, orient::frame::object,
+                    path);
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      if (i == 3 || i == 20 || i == 44) {
+        EXPECT_TRUE(std::isnan(out[i].x) && std::isnan(out[i].y) && std::isnan(out[i].z) &&
+                    std::isnan(out[i].w))
+            << "i=" << i;
+      } else {
+        EXPECT_LE(euler_angle_error(out[i], in[i], orient::axes::yzx, orient::frame::object), tl)
+            << "i=" << i;
       }
     }
   }

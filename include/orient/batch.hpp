@@ -6,8 +6,10 @@
 /// - slerp(a, b, t, out, n): n shortest-arc slerps (lecture 08-73..83), one t or one per pair.
 /// - slerp_fast(a, b, t, out, n): the same with orient::slerp_fast's formula (no
 ///   trigonometric call, no division, no sqrt; its own error bound, stated below).
-/// Each comes with an array-of-structs entry point (pointer + count, the arrays you already
-/// have) and a structure-of-arrays one (vec3_soa, quat_soa: one array per component, the
+/// - to_quat(euler_in, out, n, axes, frame) and to_quat(rpy_in, out, n, frame): n Euler or
+///   roll-pitch-yaw triples to quaternions (euler.hpp), array of structs only.
+/// rotate and slerp come with an array-of-structs entry point (pointer + count, the arrays you
+/// already have) and a structure-of-arrays one (vec3_soa, quat_soa: one array per component, the
 /// layout that SIMD lanes load directly and the faster of the two).
 ///
 /// Paths: a portable scalar loop; on x86-64 (g++ and clang++) an AVX2 + FMA kernel, 8 float
@@ -32,11 +34,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <iterator>
 #include <type_traits>
 #include <vector>
 
 #include "config.hpp"
 #include "convert.hpp"
+#include "euler.hpp"
 #include "interpolate.hpp"
 #include "quat.hpp"
 #include "vec.hpp"
@@ -1154,6 +1158,234 @@ ORIENT_DETAIL_AVX2 void slerp_soa_simd(const T* const a[4], const T* const b[4],
     o[0][i + k] = ob[k].x, o[1][i + k] = ob[k].y, o[2][i + k] = ob[k].z, o[3][i + k] = ob[k].w;
   }
 }
+
+// ---- Euler angles to quaternions on lanes (euler.hpp's to_quat, many at a time) ----
+// Each lane holds one conversion: the half angles in double lanes (float input widened),
+// reduced by π/2 and through the sin and cos polynomials of the input type as in
+// detail/euler_simd.hpp (one conversion per register there), then euler.hpp's two
+// products, lane-wise. A block with an angle beyond |a/2| ≤ 1e5, infinity or NaN goes
+// through the scalar function.
+
+/// Double lanes: all |a| ≤ limit (false for NaN).
+ORIENT_DETAIL_AVX2 inline bool all_within(f64x4 a, double limit) noexcept {
+  const __m256d m = _mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v);
+  return _mm256_movemask_pd(_mm256_cmp_pd(m, _mm256_set1_pd(limit), _CMP_LE_OQ)) == 0xf;
+}
+ORIENT_DETAIL_AVX2 inline f64x4 fnma(f64x4 a, f64x4 b, f64x4 c) noexcept {
+  return {_mm256_fnmadd_pd(a.v, b.v, c.v)};
+}
+ORIENT_DETAIL_AVX2 inline f64x4 sign_of(f64x4 a) noexcept {
+  return {_mm256_and_pd(a.v, _mm256_set1_pd(-0.0))};
+}
+ORIENT_DETAIL_AVX2 inline f64x4 bit_or(f64x4 a, f64x4 b) noexcept {
+  return {_mm256_or_pd(a.v, b.v)};
+}
+/// sin and cos of x from those of the reduced argument, sr and cr, and the quadrant k mod 4
+/// in the low bits of `shifted`: bit 0 swaps them, bit 1 negates sin, bit 1 of k + 1 cos.
+ORIENT_DETAIL_AVX2 inline void to_quadrant(f64x4 shifted, f64x4& s, f64x4& c) noexcept {
+  const __m256i q = _mm256_castpd_si256(shifted.v);
+  const __m256d odd = _mm256_castsi256_pd(_mm256_slli_epi64(q, 63));
+  const __m256d sign = _mm256_set1_pd(-0.0);
+  const __m256d s_neg = _mm256_and_pd(_mm256_castsi256_pd(_mm256_slli_epi64(q, 62)), sign);
+  const __m256d c_neg = _mm256_and_pd(
+      _mm256_castsi256_pd(_mm256_slli_epi64(_mm256_add_epi64(q, _mm256_set1_epi64x(1)), 62)), sign);
+  const __m256d sr = s.v, cr = c.v;
+  s.v = _mm256_xor_pd(_mm256_blendv_pd(sr, cr, odd), s_neg);
+  c.v = _mm256_xor_pd(_mm256_blendv_pd(cr, sr, odd), c_neg);
+}
+/// The double lanes that hold a float lane type's values, two registers per one.
+template <class F>
+struct lanes_of_double;
+/// 8 floats to two double registers, and back.
+ORIENT_DETAIL_AVX2 inline void widen(f32x8 a, f64x4& lo, f64x4& hi) noexcept {
+  lo.v = _mm256_cvtps_pd(_mm256_castps256_ps128(a.v));
+  hi.v = _mm256_cvtps_pd(_mm256_extractf128_ps(a.v, 1));
+}
+ORIENT_DETAIL_AVX2 inline f32x8 narrow(f64x4 lo, f64x4 hi) noexcept {
+  return {_mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(lo.v)), _mm256_cvtpd_ps(hi.v),
+                               1)};
+}
+/// 8 conversions in two double registers stored as float quaternions.
+ORIENT_DETAIL_AVX2 inline void store_narrowed(quat<float>* out, const v4<f64x4>& lo,
+                                              const v4<f64x4>& hi) noexcept {
+  store_aos(out, v4<f32x8>{narrow(lo.x, hi.x), narrow(lo.y, hi.y), narrow(lo.z, hi.z),
+                           narrow(lo.w, hi.w)});
+}
+template <>
+struct lanes_of_double<f32x8> {
+  using type = f64x4;
+};
+#if ORIENT_DETAIL_HAS_AVX512_PATH
+// (all-ones zeroing masks where the plain intrinsic trips g++ 12's -Wuninitialized, as for sqrt)
+inline bool all_within(f64x8 a, double limit) noexcept {
+  const __m512d m =
+      _mm512_castsi512_pd(_mm512_and_si512(_mm512_castpd_si512(a.v), _mm512_set1_epi64(INT64_MAX)));
+  return _mm512_cmp_pd_mask(m, _mm512_set1_pd(limit), _CMP_LE_OQ) == 0xff;
+}
+inline f64x8 fnma(f64x8 a, f64x8 b, f64x8 c) noexcept { return {_mm512_fnmadd_pd(a.v, b.v, c.v)}; }
+inline f64x8 sign_of(f64x8 a) noexcept {
+  return {_mm512_castsi512_pd(
+      _mm512_and_si512(_mm512_castpd_si512(a.v), _mm512_set1_epi64(INT64_MIN)))};
+}
+inline f64x8 bit_or(f64x8 a, f64x8 b) noexcept {
+  return {_mm512_castsi512_pd(_mm512_or_si512(_mm512_castpd_si512(a.v), _mm512_castpd_si512(b.v)))};
+}
+inline void to_quadrant(f64x8 shifted, f64x8& s, f64x8& c) noexcept {
+  const __m512i q = _mm512_castpd_si512(shifted.v);
+  const __mmask8 odd = _mm512_test_epi64_mask(q, _mm512_set1_epi64(1));
+  const __m512i sign = _mm512_set1_epi64(INT64_MIN);
+  const __m512i s_neg = _mm512_and_si512(_mm512_maskz_slli_epi64(0xff, q, 62), sign);
+  const __m512i c_neg = _mm512_and_si512(
+      _mm512_maskz_slli_epi64(0xff, _mm512_add_epi64(q, _mm512_set1_epi64(1)), 62), sign);
+  const __m512d sr = s.v, cr = c.v;
+  s.v = _mm512_castsi512_pd(
+      _mm512_xor_si512(_mm512_castpd_si512(_mm512_mask_blend_pd(odd, sr, cr)), s_neg));
+  c.v = _mm512_castsi512_pd(
+      _mm512_xor_si512(_mm512_castpd_si512(_mm512_mask_blend_pd(odd, cr, sr)), c_neg));
+}
+inline void widen(f32x16 a, f64x8& lo, f64x8& hi) noexcept {
+  const __m512d d = _mm512_castps_pd(a.v);
+  lo.v = _mm512_maskz_cvtps_pd(0xff, _mm256_castpd_ps(_mm512_maskz_extractf64x4_pd(0xf, d, 0)));
+  hi.v = _mm512_maskz_cvtps_pd(0xff, _mm256_castpd_ps(_mm512_maskz_extractf64x4_pd(0xf, d, 1)));
+}
+/// 16 conversions in two double registers stored as float quaternions, 8 at a time.
+inline void store_narrowed(quat<float>* out, const v4<f64x8>& lo, const v4<f64x8>& hi) noexcept {
+  const auto narrow = [](f64x8 a) { return f32x8{_mm512_maskz_cvtpd_ps(0xff, a.v)}; };
+  store_aos(out, v4<f32x8>{narrow(lo.x), narrow(lo.y), narrow(lo.z), narrow(lo.w)});
+  store_aos(out + 8, v4<f32x8>{narrow(hi.x), narrow(hi.y), narrow(hi.z), narrow(hi.w)});
+}
+template <>
+struct lanes_of_double<f32x16> {
+  using type = f64x8;
+};
+#endif
+
+/// c[0] u^(m−1) + ... + c[m−1]: the first m coefficients, in double lanes.
+template <std::size_t m, class C, std::size_t n, class D>
+ORIENT_DETAIL_AVX2 inline D horner_first(const C (&c)[n], D u) noexcept {
+  static_assert(m >= 1 && m <= n);
+  D r = splat(static_cast<double>(c[0]), D{});
+  for (std::size_t i = 1; i < m; ++i) r = fma(r, u, splat(static_cast<double>(c[i]), D{}));
+  return r;
+}
+
+template <class D>
+struct sc_lanes {
+  D s, c;
+};
+/// sin and cos of the half angles x (double lanes, each |x| ≤ 1e5) with the polynomials of
+/// T: detail/euler_simd.hpp's sincos_lanes, the same operations.
+template <class T, class D>
+ORIENT_DETAIL_AVX2 inline sc_lanes<D> sincos_half(D x) noexcept {
+  using P = trig_poly<double>;
+  const D magic = splat(P::round_magic, D{});
+  const D shifted = fma(x, splat(0.636619772367581343075535053490057448, D{}), magic);
+  const D k = shifted - magic;
+  D r = fnma(k, splat(P::pio2_1, D{}), x);  // exact
+  r = fnma(k, splat(P::pio2_2, D{}), r);    // exact
+  r = fnma(k, splat(P::pio2_3, D{}), r);    // in [−π/4, π/4] + tiny
+  const D u = r * r;
+  constexpr std::size_t ns = std::size(trig_poly<T>::sin_c);
+  D s = bit_or(fma(r * u, horner_first<ns - 1>(trig_poly<T>::sin_c, u), r), sign_of(r));
+  D c;
+  if constexpr (std::is_same_v<T, double>) {
+    // 1 − r²/2 carried exactly, as there
+    constexpr std::size_t nc = std::size(trig_poly<double>::cos_c);
+    const D one = splat(1.0, D{}), half = splat(0.5, D{});
+    const D u_low = fms(r, r, u);
+    const D hu = half * u;
+    const D w = one - hu;
+    const D w_error = (one - w) - hu;
+    const D low = fma(splat(trig_poly<double>::cos_u_excess, D{}), u, fnma(half, u_low, w_error));
+    c = w + fma(u * u, horner_first<nc - 2>(trig_poly<double>::cos_c, u), low);
+  } else {
+    c = horner_first<std::size(trig_poly<T>::cos_c)>(trig_poly<T>::cos_c, u);
+  }
+  to_quadrant(shifted, s, c);
+  return {s, c};
+}
+
+/// euler.hpp's extrinsic_to_quat<I, J, K> on lanes: q_K(a3) · q_J(a2) · q_I(a1) from the
+/// half angles' sines and cosines, the same products in the same order.
+template <int I, int J, int K, class D>
+ORIENT_DETAIL_AVX2 inline v4<D> extrinsic_lanes(const sc_lanes<D>& h1, const sc_lanes<D>& h2,
+                                                const sc_lanes<D>& h3) noexcept {
+  constexpr int M = 3 - I - J;
+  constexpr bool cyclic = J == (I + 1) % 3;
+  constexpr int K1 = (K + 1) % 3, K2 = (K + 2) % 3;
+  D p[4];  // x, y, z, w
+  p[3] = h2.c * h1.c;
+  p[I] = h2.c * h1.s;
+  p[J] = h1.c * h2.s;
+  p[M] = cyclic ? flip(h2.s * h1.s, splat(-0.0, D{})) : h2.s * h1.s;
+  const D c3 = h3.c, s3 = h3.s;
+  D q[4];
+  q[3] = fms(c3, p[3], s3 * p[K]);
+  q[K] = fma(c3, p[K], s3 * p[3]);
+  q[K1] = fms(c3, p[K1], s3 * p[K2]);
+  q[K2] = fma(c3, p[K2], s3 * p[K1]);
+  return {q[0], q[1], q[2], q[3]};
+}
+
+/// The half angles' conversion on double lanes a (first, second, third), into q; false when an
+/// angle is out of the lanes' range. `object` swaps first and third (see euler.hpp's to_quat).
+template <int I, int J, int K, class T, class D>
+ORIENT_DETAIL_AVX2 inline bool euler_lanes(const v3<D>& a, bool object, v4<D>& q) noexcept {
+  const D half = splat(0.5, D{});
+  const D a1 = (object ? a.z : a.x) * half, a2 = a.y * half, a3 = (object ? a.x : a.z) * half;
+  constexpr double limit = trig_poly<double>::reduce_limit;
+  if (!(all_within(a1, limit) && all_within(a2, limit) && all_within(a3, limit))) return false;
+  q = extrinsic_lanes<I, J, K>(sincos_half<T>(a1), sincos_half<T>(a2), sincos_half<T>(a3));
+  return true;
+}
+
+/// The scalar function for a block the lanes cannot take (kept out of line).
+template <int I, int J, int K, class T>
+ORIENT_DETAIL_NOINLINE void euler_to_quat_scalar(const void* in, quat<T>* out, std::size_t n,
+                                                 bool object) noexcept {
+  for (std::size_t i = 0; i < n; ++i) {
+    T a[3];
+    std::memcpy(a, scalars<T>(in, 3 * i), sizeof a);
+    out[i] = object ? euler_to_quat<I, J, K>(a[2], a[1], a[0])
+                    : euler_to_quat<I, J, K>(a[0], a[1], a[2]);
+  }
+}
+
+/// V::n conversions: the angles of V::n packed triples at in to quaternions at out.
+template <int I, int J, int K, class V, class T>
+ORIENT_DETAIL_AVX2 inline void euler_to_quat_step(const void* in, quat<T>* out,
+                                                  bool object) noexcept {
+  const v3<V> a = load_aos(static_cast<const vec3<T>*>(in), V{});
+  if constexpr (std::is_same_v<T, double>) {
+    v4<V> q;
+    if (euler_lanes<I, J, K, double>(a, object, q)) return store_aos(out, q);
+  } else {
+    using D = typename lanes_of_double<V>::type;
+    v3<D> lo, hi;
+    widen(a.x, lo.x, hi.x), widen(a.y, lo.y, hi.y), widen(a.z, lo.z, hi.z);
+    v4<D> ql, qh;
+    if (euler_lanes<I, J, K, float>(lo, object, ql) && euler_lanes<I, J, K, float>(hi, object, qh))
+      return store_narrowed(out, ql, qh);
+  }
+  euler_to_quat_scalar<I, J, K>(in, out, V::n, object);
+}
+
+/// n triples (euler<T> or rpy<T>: three packed T) at in to quaternions, sequence I, J, K
+/// of the world frame (object: with first and third swapped, the axes already reversed).
+template <int I, int J, int K, class V, class T>
+ORIENT_DETAIL_AVX2 void euler_to_quat_simd(const void* in, quat<T>* out, std::size_t n,
+                                           bool object) noexcept {
+  constexpr std::size_t L = V::n;
+  std::size_t i = 0;
+  for (; i + L <= n; i += L) euler_to_quat_step<I, J, K, V>(scalars<T>(in, 3 * i), out + i, object);
+  if (i == n) return;
+  T eb[3 * L] = {};
+  quat<T> qb[L];
+  const std::size_t m = n - i;
+  std::memcpy(eb, scalars<T>(in, 3 * i), 3 * m * sizeof(T));
+  euler_to_quat_step<I, J, K, V>(eb, qb, object);
+  std::memcpy(static_cast<void*>(out + i), qb, m * sizeof(quat<T>));
+}
 #undef ORIENT_DETAIL_AVX2
 #endif  // ORIENT_DETAIL_HAS_AVX2_PATH
 
@@ -1269,6 +1501,57 @@ template <class T>
 void slerp_fast(const quat<T>* a, const quat<T>* b, const T* t, quat<T>* out, std::size_t n,
                 batch_path path = batch_path::automatic) noexcept {
   detail::batch::slerp_aos<detail::batch::fast_kernel>(a, b, t, 1, out, n, path);
+}
+
+/// out[i] = to_quat(in[i], ax, f) for i < n: Euler angles to unit quaternions (euler.hpp).
+/// The SIMD paths compute each conversion on one double lane (4 or 8 per register, float
+/// input widened) with the reduction, polynomials and products of euler.hpp's own SIMD
+/// code, float results rounded once per component: within 2 ε (float) and 3 ε (double) of
+/// the exact rotation, as an angle (tested; measured 0.83 ε and 2.44 ε). A block with an
+/// angle beyond |a/2| ≤ 1e5, infinity or NaN takes the scalar function (NaN in, NaN out).
+template <class T>
+void to_quat(const euler<T>* in, quat<T>* out, std::size_t n, axes ax, frame f,
+             batch_path path = batch_path::automatic) noexcept {
+  static_assert(sizeof(euler<T>) == 3 * sizeof(T), "euler is three packed scalars");
+#if ORIENT_DETAIL_HAS_AVX2_PATH
+  const bool object = f == frame::object;
+  if (detail::batch::run_simd<T>(path, [&](auto v) {
+        detail::with_axes(object ? reversed(ax) : ax, [&](auto i, auto j, auto k) {
+          detail::batch::euler_to_quat_simd<decltype(i)::value, decltype(j)::value,
+                                            decltype(k)::value, typename decltype(v)::type>(
+              in, out, n, object);
+        });
+      }))
+    return;
+#endif
+  (void)path;
+  for (std::size_t i = 0; i < n; ++i) out[i] = to_quat(in[i], ax, f);
+}
+
+/// out[i] = to_quat(in[i], f) for i < n: roll, pitch, yaw to unit quaternions (euler.hpp),
+/// as the euler<T> version with axes::zxy.
+template <class T>
+void to_quat(const rpy<T>* in, quat<T>* out, std::size_t n, frame f = frame::world,
+             batch_path path = batch_path::automatic) noexcept {
+  static_assert(sizeof(rpy<T>) == 3 * sizeof(T), "rpy is three packed scalars");
+#if ORIENT_DETAIL_HAS_AVX2_PATH
+  const bool object = f == frame::object;
+  if (detail::batch::run_simd<T>(path, [&](auto v) {
+        using V = typename decltype(v)::type;
+        if (object) {
+          detail::batch::euler_to_quat_simd<1, 0, 2, V>(in, out, n, true);
+        } else {
+          detail::batch::euler_to_quat_simd<2, 0, 1, V>(in, out, n, false);
+        }
+      }))
+    return;
+#endif
+  (void)path;
+  if (f == frame::world) {  // one loop per frame, so that a loop that can vectorize does
+    for (std::size_t i = 0; i < n; ++i) out[i] = to_quat(in[i], frame::world);
+  } else {
+    for (std::size_t i = 0; i < n; ++i) out[i] = to_quat(in[i], frame::object);
+  }
 }
 
 // ---- structure-of-arrays entry points. out must already have in's size; if it is

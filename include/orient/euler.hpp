@@ -491,8 +491,10 @@ euler<T> canonical(const euler<T>& e, axes ax) noexcept {
 
 /// The unit quaternion of roll, pitch, yaw: world (default) R = Ry(yaw) Rx(pitch) Rz(roll),
 /// which is GLM's yawPitchRoll(yaw, pitch, roll); object R = Rz(roll) Rx(pitch) Ry(yaw).
+/// Always inlined: g++ otherwise keeps it out of line in a file that calls it from more
+/// than one place, and a loop of calls then no longer vectorizes (g++ AVX-512 builds).
 template <class T>
-quat<T> to_quat(const rpy<T>& a, frame f = frame::world) noexcept {
+ORIENT_DETAIL_ALWAYS_INLINE quat<T> to_quat(const rpy<T>& a, frame f = frame::world) noexcept {
   return f == frame::world ? detail::euler_to_quat<2, 0, 1>(a.roll, a.pitch, a.yaw)
                            : detail::euler_to_quat<1, 0, 2>(a.yaw, a.pitch, a.roll);
 }
