@@ -4,8 +4,8 @@
 //   to_quat(rpy, world) vs glm::quat(vec3(a, b, c))  GLM's only Euler -> quaternion (xyz
 //                       sequence; the same work: three half-angle sin/cos and a product)
 //   to_rpy(q, world)    vs glm::eulerAngles(q)   GLM's quaternion -> Euler (xyz sequence)
-//   to_quat_rpy.batch_* the batch to_quat(rpy*, quat*, n) of orient/batch.hpp, vs the same
-//                       GLM loop
+//   to_quat_*.batch_*   the batch to_quat(mat3*, quat*, n) and to_quat(rpy*, quat*, n) of
+//                       orient/batch.hpp, vs the same GLM loops
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -67,6 +67,16 @@ void register_convert() {
     run(s, out, [&] {
       for (std::size_t i = 0; i < n; ++i) out[i] = orient::to_quat(m.m[i]);
     });
+  });
+  add("to_quat_mat3.batch_aos", ty, "orient", [](benchmark::State& s, std::size_t n) {
+    const matrices<T>& m = mats<T>(n);
+    std::vector<q_t> out(n);
+    run(s, out, [&] { orient::to_quat(m.m.data(), out.data(), n); });
+  });
+  add("to_quat_mat3.batch_scalar", ty, "orient", [](benchmark::State& s, std::size_t n) {
+    const matrices<T>& m = mats<T>(n);
+    std::vector<q_t> out(n);
+    run(s, out, [&] { orient::to_quat(m.m.data(), out.data(), n, orient::batch_path::scalar); });
   });
   add("to_quat_mat3", ty, "glm", [](benchmark::State& s, std::size_t n) {
     const matrices<T>& m = mats<T>(n);

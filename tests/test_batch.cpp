@@ -10,10 +10,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <iostream>
 #include <iterator>
 #include <limits>
 #include <orient/batch.hpp>
+#include <orient/convert.hpp>
 #include <orient/euler.hpp>
 #include <orient/interpolate.hpp>
 #include <orient/quat.hpp>
@@ -353,6 +355,55 @@ TYPED_TEST(Batch, EulerToQuatNonFiniteGivesNaNInItsPlace) {
         EXPECT_LE(euler_angle_error(out[i], in[i], orient::axes::yzx, orient::frame::object), tl)
             << "i=" << i;
       }
+    }
+  }
+}
+
+// Rotation matrices to quaternions: the lanes perform to_quat's operations in the same
+// order, so every path gives the scalar function's result to the bit, for random
+// rotations, the corner ones (half turns, ties between the diagonal candidates) and any
+// finite matrix, and NaN where it gives NaN. Counts cover the tails.
+TYPED_TEST(Batch, ToQuatOfMatricesIsTheScalarFunctionToTheBit) {
+  using T = TypeParam;
+  using orient::mat3;
+  orient_test::rng<T> r(29);
+  std::vector<mat3<T>> in;
+  for (int i = 0; i < 400; ++i) in.push_back(orient::to_mat3(r.unit_quat()));
+  const T h = T(0.5), vals[] = {T(0), T(1), T(-1), h, -h, -T(0)};
+  for (int i = 0; i < 400; ++i) {  // ±0, ±1, ±1/2 entries: ties among the candidates
+    mat3<T> m;
+    for (std::size_t c = 0; c < 3; ++c)
+      for (std::size_t k = 0; k < 3; ++k) m(k, c) = vals[r.engine()() % std::size(vals)];
+    in.push_back(m);
+  }
+  for (const quat<T>& q : {quat<T>::from_xyzw(1, 0, 0, 0), quat<T>::from_xyzw(0, 1, 0, 0),
+                           quat<T>::from_xyzw(0, 0, 1, 0), quat<T>::identity()})
+    in.push_back(orient::to_mat3(q));  // half turns about x, y, z, and no turn
+  for (int i = 0; i < 200; ++i) {      // not rotations
+    mat3<T> m;
+    for (std::size_t c = 0; c < 3; ++c)
+      for (std::size_t k = 0; k < 3; ++k) m(k, c) = r.uniform(-3, 3);
+    in.push_back(m);
+  }
+  in[17](1, 2) = std::numeric_limits<T>::quiet_NaN();
+  const quat<T> sentinel = quat<T>::from_xyzw(T(7), T(7), T(7), T(7));
+  for (batch_path path : paths) {
+    for (std::size_t n : {std::size_t(0), std::size_t(1), std::size_t(7), std::size_t(9),
+                          std::size_t(17), in.size()}) {
+      std::vector<quat<T>> out(n + 1, sentinel);
+      orient::to_quat(in.data(), out.data(), n, path);
+      for (std::size_t i = 0; i < n; ++i) {
+        const quat<T> expect = orient::to_quat(in[i]);
+        // the same value with the same sign (of zero too), or NaN for NaN
+        const auto same = [](T a, T b) {
+          return std::isnan(a) ? std::isnan(b) : a == b && std::signbit(a) == std::signbit(b);
+        };
+        ASSERT_TRUE(same(out[i].x, expect.x) && same(out[i].y, expect.y) &&
+                    same(out[i].z, expect.z) && same(out[i].w, expect.w))
+            << "n=" << n << " i=" << i << " got " << out[i].x << " " << out[i].y << " " << out[i].z
+            << " " << out[i].w;
+      }
+      EXPECT_EQ(out[n], sentinel) << "wrote past n=" << n;
     }
   }
 }

@@ -6,8 +6,9 @@
 /// - slerp(a, b, t, out, n): n shortest-arc slerps (lecture 08-73..83), one t or one per pair.
 /// - slerp_fast(a, b, t, out, n): the same with orient::slerp_fast's formula (no
 ///   trigonometric call, no division, no sqrt; its own error bound, stated below).
-/// - to_quat(euler_in, out, n, axes, frame) and to_quat(rpy_in, out, n, frame): n Euler or
-///   roll-pitch-yaw triples to quaternions (euler.hpp), array of structs only.
+/// - to_quat(matrices, out, n), to_quat(euler_in, out, n, axes, frame) and to_quat(rpy_in,
+///   out, n, frame): n rotation matrices (convert.hpp), Euler or roll-pitch-yaw triples
+///   (euler.hpp) to quaternions, array of structs only.
 /// rotate and slerp come with an array-of-structs entry point (pointer + count, the arrays you
 /// already have) and a structure-of-arrays one (vec3_soa, quat_soa: one array per component, the
 /// layout that SIMD lanes load directly and the faster of the two).
@@ -298,6 +299,10 @@ ORIENT_DETAIL_AVX2 inline f32x8 flip(f32x8 a, f32x8 mask) noexcept {
 ORIENT_DETAIL_AVX2 inline f32x8 select_gt(f32x8 a, f32x8 b, f32x8 x, f32x8 y) noexcept {
   return {_mm256_blendv_ps(y.v, x.v, _mm256_cmp_ps(a.v, b.v, _CMP_GT_OQ))};
 }
+/// a >= b ? x : y per lane (y where either is NaN, as the scalar comparison).
+ORIENT_DETAIL_AVX2 inline f32x8 select_ge(f32x8 a, f32x8 b, f32x8 x, f32x8 y) noexcept {
+  return {_mm256_blendv_ps(y.v, x.v, _mm256_cmp_ps(a.v, b.v, _CMP_GE_OQ))};
+}
 /// True when every lane of t is in [0, 1] (NaN is not).
 ORIENT_DETAIL_AVX2 inline bool all_unit_interval(f32x8 t) noexcept {
   const __m256 in = _mm256_and_ps(_mm256_cmp_ps(t.v, _mm256_setzero_ps(), _CMP_GE_OQ),
@@ -349,6 +354,9 @@ ORIENT_DETAIL_AVX2 inline f64x4 flip(f64x4 a, f64x4 mask) noexcept {
 }
 ORIENT_DETAIL_AVX2 inline f64x4 select_gt(f64x4 a, f64x4 b, f64x4 x, f64x4 y) noexcept {
   return {_mm256_blendv_pd(y.v, x.v, _mm256_cmp_pd(a.v, b.v, _CMP_GT_OQ))};
+}
+ORIENT_DETAIL_AVX2 inline f64x4 select_ge(f64x4 a, f64x4 b, f64x4 x, f64x4 y) noexcept {
+  return {_mm256_blendv_pd(y.v, x.v, _mm256_cmp_pd(a.v, b.v, _CMP_GE_OQ))};
 }
 ORIENT_DETAIL_AVX2 inline bool all_unit_interval(f64x4 t) noexcept {
   const __m256d in = _mm256_and_pd(_mm256_cmp_pd(t.v, _mm256_setzero_pd(), _CMP_GE_OQ),
@@ -497,17 +505,19 @@ inline S* scalars(void* p, std::size_t i) noexcept {
   return reinterpret_cast<S*>(static_cast<unsigned char*>(p) + i * sizeof(S));
 }
 
-/// 8 float vec3 (24 floats) to lanes: blends put each component at its own lane, one
-/// cross-lane permute puts the lanes in order.
-ORIENT_DETAIL_AVX2 inline v3<f32x8> load_aos(const vec3<float>* p, f32x8) noexcept {
-  const __m256 a = _mm256_loadu_ps(scalars<float>(p, 0)), b = _mm256_loadu_ps(scalars<float>(p, 8)),
-               c = _mm256_loadu_ps(scalars<float>(p, 16));
+/// 8 float vec3 (24 floats, three registers) to lanes: blends put each component at its own
+/// lane, one cross-lane permute puts the lanes in order.
+ORIENT_DETAIL_AVX2 inline v3<f32x8> deinterleave3(__m256 a, __m256 b, __m256 c) noexcept {
   const __m256 qx = _mm256_blend_ps(_mm256_blend_ps(a, b, 0x92), c, 0x24);
   const __m256 qy = _mm256_blend_ps(_mm256_blend_ps(a, b, 0x24), c, 0x49);
   const __m256 qz = _mm256_blend_ps(_mm256_blend_ps(a, b, 0x49), c, 0x92);
   return {{_mm256_permutevar8x32_ps(qx, _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5))},
           {_mm256_permutevar8x32_ps(qy, _mm256_setr_epi32(1, 4, 7, 2, 5, 0, 3, 6))},
           {_mm256_permutevar8x32_ps(qz, _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7))}};
+}
+ORIENT_DETAIL_AVX2 inline v3<f32x8> load_aos(const vec3<float>* p, f32x8) noexcept {
+  return deinterleave3(_mm256_loadu_ps(scalars<float>(p, 0)), _mm256_loadu_ps(scalars<float>(p, 8)),
+                       _mm256_loadu_ps(scalars<float>(p, 16)));
 }
 ORIENT_DETAIL_AVX2 inline void store_aos(vec3<float>* p, const v3<f32x8>& v) noexcept {
   const __m256 qx = _mm256_permutevar8x32_ps(v.x.v, _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5));
@@ -517,17 +527,19 @@ ORIENT_DETAIL_AVX2 inline void store_aos(vec3<float>* p, const v3<f32x8>& v) noe
   _mm256_storeu_ps(scalars<float>(p, 8), _mm256_blend_ps(_mm256_blend_ps(qx, qy, 0x24), qz, 0x49));
   _mm256_storeu_ps(scalars<float>(p, 16), _mm256_blend_ps(_mm256_blend_ps(qx, qy, 0x49), qz, 0x92));
 }
-/// 4 double vec3 (12 doubles) to lanes.
-ORIENT_DETAIL_AVX2 inline v3<f64x4> load_aos(const vec3<double>* p, f64x4) noexcept {
-  const __m256d a = _mm256_loadu_pd(scalars<double>(p, 0)),
-                b = _mm256_loadu_pd(scalars<double>(p, 4)),
-                c = _mm256_loadu_pd(scalars<double>(p, 8));
+/// 4 double vec3 (12 doubles, three registers) to lanes.
+ORIENT_DETAIL_AVX2 inline v3<f64x4> deinterleave3(__m256d a, __m256d b, __m256d c) noexcept {
   const __m256d qx = _mm256_blend_pd(_mm256_blend_pd(a, c, 0x2), b, 0x4);  // a0 c1 b2 a3
   const __m256d qy = _mm256_blend_pd(_mm256_blend_pd(b, a, 0x2), c, 0x4);  // b0 a1 c2 b3
   const __m256d qz = _mm256_blend_pd(_mm256_blend_pd(c, a, 0x4), b, 0x2);  // c0 b1 a2 c3
   return {{_mm256_permute4x64_pd(qx, _MM_SHUFFLE(1, 2, 3, 0))},
           {_mm256_permute4x64_pd(qy, _MM_SHUFFLE(2, 3, 0, 1))},
           {_mm256_permute4x64_pd(qz, _MM_SHUFFLE(3, 0, 1, 2))}};
+}
+ORIENT_DETAIL_AVX2 inline v3<f64x4> load_aos(const vec3<double>* p, f64x4) noexcept {
+  return deinterleave3(_mm256_loadu_pd(scalars<double>(p, 0)),
+                       _mm256_loadu_pd(scalars<double>(p, 4)),
+                       _mm256_loadu_pd(scalars<double>(p, 8)));
 }
 ORIENT_DETAIL_AVX2 inline void store_aos(vec3<double>* p, const v3<f64x4>& v) noexcept {
   const __m256d qx = _mm256_permute4x64_pd(v.x.v, _MM_SHUFFLE(1, 2, 3, 0));
@@ -677,6 +689,9 @@ inline f32x16 flip(f32x16 a, f32x16 mask) noexcept {
 inline f32x16 select_gt(f32x16 a, f32x16 b, f32x16 x, f32x16 y) noexcept {
   return {_mm512_mask_blend_ps(_mm512_cmp_ps_mask(a.v, b.v, _CMP_GT_OQ), y.v, x.v)};
 }
+inline f32x16 select_ge(f32x16 a, f32x16 b, f32x16 x, f32x16 y) noexcept {
+  return {_mm512_mask_blend_ps(_mm512_cmp_ps_mask(a.v, b.v, _CMP_GE_OQ), y.v, x.v)};
+}
 inline bool all_unit_interval(f32x16 t) noexcept {
   return (_mm512_cmp_ps_mask(t.v, _mm512_setzero_ps(), _CMP_GE_OQ) &
           _mm512_cmp_ps_mask(t.v, _mm512_set1_ps(1.0f), _CMP_LE_OQ)) == 0xffff;
@@ -706,6 +721,9 @@ inline f64x8 flip(f64x8 a, f64x8 mask) noexcept {
 }
 inline f64x8 select_gt(f64x8 a, f64x8 b, f64x8 x, f64x8 y) noexcept {
   return {_mm512_mask_blend_pd(_mm512_cmp_pd_mask(a.v, b.v, _CMP_GT_OQ), y.v, x.v)};
+}
+inline f64x8 select_ge(f64x8 a, f64x8 b, f64x8 x, f64x8 y) noexcept {
+  return {_mm512_mask_blend_pd(_mm512_cmp_pd_mask(a.v, b.v, _CMP_GE_OQ), y.v, x.v)};
 }
 inline bool all_unit_interval(f64x8 t) noexcept {
   return (_mm512_cmp_pd_mask(t.v, _mm512_setzero_pd(), _CMP_GE_OQ) &
@@ -740,16 +758,18 @@ inline __m512d permute1(__m512d a, const std::int64_t (&i)[8]) noexcept {
 /// 16 float vec3 (three 512-bit loads) to lanes, as the 8-lane version: 3k mod 16 meets
 /// every lane once, so two masked blends put each component at its own lane and one
 /// permute puts the lanes in order (measured faster than two two-source permutes).
-inline v3<f32x16> load_aos(const vec3<float>* p, f32x16) noexcept {
+inline v3<f32x16> deinterleave3(__m512 a, __m512 b, __m512 c) noexcept {
   static constexpr std::int32_t ix[16] = {0, 3, 6, 9, 12, 15, 2, 5, 8, 11, 14, 1, 4, 7, 10, 13},
                                 iy[16] = {1, 4, 7, 10, 13, 0, 3, 6, 9, 12, 15, 2, 5, 8, 11, 14},
                                 iz[16] = {2, 5, 8, 11, 14, 1, 4, 7, 10, 13, 0, 3, 6, 9, 12, 15};
-  const __m512 a = _mm512_loadu_ps(scalars<float>(p, 0)),
-               b = _mm512_loadu_ps(scalars<float>(p, 16)),
-               c = _mm512_loadu_ps(scalars<float>(p, 32));
   return {{permute1(_mm512_mask_blend_ps(0x2492, _mm512_mask_blend_ps(0x4924, a, b), c), ix)},
           {permute1(_mm512_mask_blend_ps(0x4924, _mm512_mask_blend_ps(0x9249, a, b), c), iy)},
           {permute1(_mm512_mask_blend_ps(0x9249, _mm512_mask_blend_ps(0x2492, a, b), c), iz)}};
+}
+inline v3<f32x16> load_aos(const vec3<float>* p, f32x16) noexcept {
+  return deinterleave3(_mm512_loadu_ps(scalars<float>(p, 0)),
+                       _mm512_loadu_ps(scalars<float>(p, 16)),
+                       _mm512_loadu_ps(scalars<float>(p, 32)));
 }
 inline void store_aos(vec3<float>* p, const v3<f32x16>& v) noexcept {
   static constexpr std::int32_t ix[16] = {0, 11, 6, 1, 12, 7, 2, 13, 8, 3, 14, 9, 4, 15, 10, 5},
@@ -764,15 +784,17 @@ inline void store_aos(vec3<float>* p, const v3<f32x16>& v) noexcept {
                    _mm512_mask_blend_ps(0x9249, _mm512_mask_blend_ps(0x4924, x, y), z));
 }
 /// 8 double vec3 (three 512-bit loads) to lanes, the same way.
-inline v3<f64x8> load_aos(const vec3<double>* p, f64x8) noexcept {
+inline v3<f64x8> deinterleave3(__m512d a, __m512d b, __m512d c) noexcept {
   static constexpr std::int64_t ix[8] = {0, 3, 6, 1, 4, 7, 2, 5}, iy[8] = {1, 4, 7, 2, 5, 0, 3, 6},
                                 iz[8] = {2, 5, 0, 3, 6, 1, 4, 7};
-  const __m512d a = _mm512_loadu_pd(scalars<double>(p, 0)),
-                b = _mm512_loadu_pd(scalars<double>(p, 8)),
-                c = _mm512_loadu_pd(scalars<double>(p, 16));
   return {{permute1(_mm512_mask_blend_pd(0x24, _mm512_mask_blend_pd(0x92, a, b), c), ix)},
           {permute1(_mm512_mask_blend_pd(0x49, _mm512_mask_blend_pd(0x24, a, b), c), iy)},
           {permute1(_mm512_mask_blend_pd(0x92, _mm512_mask_blend_pd(0x49, a, b), c), iz)}};
+}
+inline v3<f64x8> load_aos(const vec3<double>* p, f64x8) noexcept {
+  return deinterleave3(_mm512_loadu_pd(scalars<double>(p, 0)),
+                       _mm512_loadu_pd(scalars<double>(p, 8)),
+                       _mm512_loadu_pd(scalars<double>(p, 16)));
 }
 inline void store_aos(vec3<double>* p, const v3<f64x8>& v) noexcept {
   static constexpr std::int64_t ix[8] = {0, 3, 6, 1, 4, 7, 2, 5}, iy[8] = {5, 0, 3, 6, 1, 4, 7, 2},
@@ -1386,6 +1408,63 @@ ORIENT_DETAIL_AVX2 void euler_to_quat_simd(const void* in, quat<T>* out, std::si
   euler_to_quat_step<I, J, K, V>(eb, qb, object);
   std::memcpy(static_cast<void*>(out + i), qb, m * sizeof(quat<T>));
 }
+
+// ---- rotation matrices to quaternions on lanes (convert.hpp's to_quat, many at a time) ----
+
+/// convert.hpp's to_quat_generic on lanes, the same operations in the same order (Shepperd's
+/// method, the tournament's tie rule, one square root and one division), so every lane is
+/// that function's result to the bit.
+template <class V>
+ORIENT_DETAIL_AVX2 inline v4<V> to_quat_lanes(const v3<V> (&r)[3]) noexcept {
+  const V m00 = r[0].x, m01 = r[0].y, m02 = r[0].z;
+  const V m10 = r[1].x, m11 = r[1].y, m12 = r[1].z;
+  const V m20 = r[2].x, m21 = r[2].y, m22 = r[2].z;
+  const V tw = m00 + m11 + m22, tx = m00 - m11 - m22;
+  const V ty = m11 - m00 - m22, tz = m22 - (m00 + m11);
+  const V wx = m21 - m12, wy = m02 - m20, wz = m10 - m01;
+  const V xy = m01 + m10, xz = m02 + m20, yz = m12 + m21;
+  const V t01 = select_ge(tw, tx, tw, tx), t23 = select_ge(ty, tz, ty, tz);
+  const V t = select_ge(t01, t23, t01, t23);
+  using S = typename V::scalar;
+  const V big = t + splat(S(1), V{});
+  const V s = splat(S(0.5), V{}) / sqrt(big);
+  // low (t01 >= t23) ? (w_over_x (tw >= tx) ? a : b) : (y_over_z (ty >= tz) ? c : d)
+  return {select_ge(t01, t23, select_ge(tw, tx, wx, big), select_ge(ty, tz, xy, xz)) * s,
+          select_ge(t01, t23, select_ge(tw, tx, wy, xy), select_ge(ty, tz, big, yz)) * s,
+          select_ge(t01, t23, select_ge(tw, tx, wz, xz), select_ge(ty, tz, yz, big)) * s,
+          select_ge(t01, t23, select_ge(tw, tx, big, wx), select_ge(ty, tz, wy, wz)) * s};
+}
+
+template <class V, class T>
+ORIENT_DETAIL_AVX2 inline void to_quat_step(const mat3<T>* in, quat<T>* out) noexcept {
+  constexpr std::size_t L = V::n;
+  V r[9];
+  for (std::size_t k = 0; k < 9; ++k) r[k] = load(scalars<T>(in, k * L), V{});
+  const v3<V> c0 = deinterleave3(r[0].v, r[1].v, r[2].v),
+              c1 = deinterleave3(r[3].v, r[4].v, r[5].v),
+              c2 = deinterleave3(r[6].v, r[7].v, r[8].v);
+  // component k of the 3 L columns in order: row k of each matrix, m(k, 0), m(k, 1), m(k, 2)
+  const v3<V> rows[3] = {deinterleave3(c0.x.v, c1.x.v, c2.x.v),
+                         deinterleave3(c0.y.v, c1.y.v, c2.y.v),
+                         deinterleave3(c0.z.v, c1.z.v, c2.z.v)};
+  store_aos(out, to_quat_lanes(rows));
+}
+
+/// to_quat of n matrices.
+template <class V, class T>
+ORIENT_DETAIL_AVX2 void matrices_to_quat_simd(const mat3<T>* in, quat<T>* out,
+                                              std::size_t n) noexcept {
+  constexpr std::size_t L = V::n;
+  std::size_t i = 0;
+  for (; i + L <= n; i += L) to_quat_step<V>(in + i, out + i);
+  if (i == n) return;
+  mat3<T> mb[L];
+  quat<T> qb[L];
+  std::memcpy(static_cast<void*>(mb), in + i, (n - i) * sizeof(mat3<T>));
+  for (std::size_t k = n - i; k < L; ++k) mb[k] = mat3<T>::identity();
+  to_quat_step<V>(mb, qb);
+  std::memcpy(static_cast<void*>(out + i), qb, (n - i) * sizeof(quat<T>));
+}
 #undef ORIENT_DETAIL_AVX2
 #endif  // ORIENT_DETAIL_HAS_AVX2_PATH
 
@@ -1501,6 +1580,24 @@ template <class T>
 void slerp_fast(const quat<T>* a, const quat<T>* b, const T* t, quat<T>* out, std::size_t n,
                 batch_path path = batch_path::automatic) noexcept {
   detail::batch::slerp_aos<detail::batch::fast_kernel>(a, b, t, 1, out, n, path);
+}
+
+/// out[i] = to_quat(in[i]) for i < n: rotation matrices to unit quaternions (convert.hpp).
+/// The SIMD paths perform to_quat's own operations in the same order on lanes (4 to 16
+/// matrices per register, one square-root and one division instruction for all of them),
+/// so each result is the scalar function's to the bit; m must be a rotation, as there.
+template <class T>
+void to_quat(const mat3<T>* in, quat<T>* out, std::size_t n,
+             batch_path path = batch_path::automatic) noexcept {
+  static_assert(sizeof(mat3<T>) == 9 * sizeof(T), "mat3 is nine packed scalars");
+#if ORIENT_DETAIL_HAS_AVX2_PATH
+  if (detail::batch::run_simd<T>(path, [&](auto v) {
+        detail::batch::matrices_to_quat_simd<typename decltype(v)::type>(in, out, n);
+      }))
+    return;
+#endif
+  (void)path;
+  for (std::size_t i = 0; i < n; ++i) out[i] = to_quat(in[i]);
 }
 
 /// out[i] = to_quat(in[i], ax, f) for i < n: Euler angles to unit quaternions (euler.hpp).
