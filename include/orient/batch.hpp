@@ -1373,10 +1373,11 @@ ORIENT_DETAIL_NOINLINE void euler_to_quat_scalar(const void* in, quat<T>* out, s
   }
 }
 
-/// V::n conversions: the angles of V::n packed triples at in to quaternions at out.
+/// V::n conversions: the angles of V::n packed triples at in to quaternions at out (always
+/// inlined, as to_quat_step below).
 template <int I, int J, int K, class V, class T>
-ORIENT_DETAIL_AVX2 inline void euler_to_quat_step(const void* in, quat<T>* out,
-                                                  bool object) noexcept {
+ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void euler_to_quat_step(const void* in, quat<T>* out,
+                                                                       bool object) noexcept {
   const v3<V> a = load_aos(static_cast<const vec3<T>*>(in), V{});
   if constexpr (std::is_same_v<T, double>) {
     v4<V> q;
@@ -1435,19 +1436,52 @@ ORIENT_DETAIL_AVX2 inline v4<V> to_quat_lanes(const v3<V> (&r)[3]) noexcept {
           select_ge(t01, t23, select_ge(tw, tx, big, wx), select_ge(ty, tz, wy, wz)) * s};
 }
 
+/// Rows of V::n matrices on lanes: r[k] = (m(k, 0), m(k, 1), m(k, 2)).
+template <class V>
+struct matrix_rows {
+  v3<V> r[3];
+};
+/// V::n matrices at p to lanes: the vec3 de-interleave applied to their 3 V::n columns, then
+/// to each component of those (component k of the columns in order is row k).
 template <class V, class T>
-ORIENT_DETAIL_AVX2 inline void to_quat_step(const mat3<T>* in, quat<T>* out) noexcept {
+ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE matrix_rows<V> load_matrices(const mat3<T>* p,
+                                                                            V) noexcept {
   constexpr std::size_t L = V::n;
-  V r[9];
-  for (std::size_t k = 0; k < 9; ++k) r[k] = load(scalars<T>(in, k * L), V{});
-  const v3<V> c0 = deinterleave3(r[0].v, r[1].v, r[2].v),
-              c1 = deinterleave3(r[3].v, r[4].v, r[5].v),
-              c2 = deinterleave3(r[6].v, r[7].v, r[8].v);
-  // component k of the 3 L columns in order: row k of each matrix, m(k, 0), m(k, 1), m(k, 2)
-  const v3<V> rows[3] = {deinterleave3(c0.x.v, c1.x.v, c2.x.v),
-                         deinterleave3(c0.y.v, c1.y.v, c2.y.v),
-                         deinterleave3(c0.z.v, c1.z.v, c2.z.v)};
-  store_aos(out, to_quat_lanes(rows));
+  const auto at = [p](std::size_t k) { return scalars<T>(p, k * L); };
+  const v3<V> c0 = deinterleave3(load(at(0), V{}).v, load(at(1), V{}).v, load(at(2), V{}).v),
+              c1 = deinterleave3(load(at(3), V{}).v, load(at(4), V{}).v, load(at(5), V{}).v),
+              c2 = deinterleave3(load(at(6), V{}).v, load(at(7), V{}).v, load(at(8), V{}).v);
+  return {{deinterleave3(c0.x.v, c1.x.v, c2.x.v), deinterleave3(c0.y.v, c1.y.v, c2.y.v),
+           deinterleave3(c0.z.v, c1.z.v, c2.z.v)}};
+}
+/// Entries j and j + 1 of 4 double matrices at e (9 doubles apart) on lanes: two 128-bit
+/// loads joined per half (matrices 0 and 2, 1 and 3), then the lanes in order by unpacks.
+ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void entry_pair(const double* e, __m256d& first,
+                                                               __m256d& second) noexcept {
+  const __m256d a =
+      _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(e)), _mm_loadu_pd(e + 18), 1);
+  const __m256d b =
+      _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(e + 9)), _mm_loadu_pd(e + 27), 1);
+  first = _mm256_unpacklo_pd(a, b);
+  second = _mm256_unpackhi_pd(a, b);
+}
+/// 4 double matrices: the entries by pairs, (7, 8) last so that entry 7 comes twice: 20
+/// shuffles where the two rounds of de-interleave take 54.
+ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE matrix_rows<f64x4> load_matrices(
+    const mat3<double>* p, f64x4) noexcept {
+  const double* e = scalars<double>(p, 0);
+  __m256d m00, m10, m20, m01, m11, m21, m02, m12, m22;
+  entry_pair(e, m00, m10), entry_pair(e + 2, m20, m01), entry_pair(e + 4, m11, m21);
+  entry_pair(e + 6, m02, m12), entry_pair(e + 7, m12, m22);
+  return {{{{m00}, {m01}, {m02}}, {{m10}, {m11}, {m12}}, {{m20}, {m21}, {m22}}}};
+}
+
+/// L matrices at in to quaternions at out (always inlined: g++ -O2 otherwise calls it from
+/// both the loop and the tail, 1.8x GLM's time in double instead of 0.9).
+template <class V, class T>
+ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void to_quat_step(const mat3<T>* in,
+                                                                 quat<T>* out) noexcept {
+  store_aos(out, to_quat_lanes(load_matrices(in, V{}).r));
 }
 
 /// to_quat of n matrices.
