@@ -505,9 +505,10 @@ mat3<T> to_mat3(const rpy<T>& a, frame f = frame::world) noexcept {
 }
 /// Roll, pitch, yaw of the unit quaternion q, in world space by default (08-18): roll and
 /// yaw in [−π, π], pitch in [−π/2, π/2]; at gimbal lock (pitch = ±π/2) yaw is 0 and roll
-/// carries the turn (08-98). See to_euler for the precision.
+/// carries the turn (08-98). See to_euler for the precision. Always inlined, as
+/// to_quat(rpy, frame): a loop of it vectorizes in g++ AVX-512 builds only when it is inlined.
 template <class T>
-rpy<T> to_rpy(const quat<T>& q, frame f = frame::world) noexcept {
+ORIENT_DETAIL_ALWAYS_INLINE rpy<T> to_rpy(const quat<T>& q, frame f = frame::world) noexcept {
   if (f == frame::world) return to_rpy(detail::extrinsic_from_quat<2, 0, 1>(q, false).angles);
   const euler<T> e = detail::extrinsic_from_quat<1, 0, 2>(q, true).angles;
   return rpy<T>(e.third, e.second, e.first);
