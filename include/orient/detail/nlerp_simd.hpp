@@ -9,6 +9,7 @@
 /// with the divider work removed: 2.9 of 4.0 ns per double pair).
 
 #include <cmath>
+#include <type_traits>
 
 #include "../quat.hpp"
 #include "attributes.hpp"
@@ -35,12 +36,32 @@ ORIENT_DETAIL_ALWAYS_INLINE double sum_lanes(__m256d v) noexcept {
 }
 #endif
 
+/// t with its sign flipped where d's sign bit is set: t · copysign(1, d), the same value for
+/// every t and d, NaN included. clang++ gets one xor on the sign bit (measured in a
+/// min-of-4,000 harness, n = 1,024, nlerp/GLM: -O2 double 1.09-1.10 -> 1.02-1.04, native
+/// float 0.84 -> 0.78); g++ keeps the multiply, which it compiles better (the xor form:
+/// -O2 float 0.86 -> 0.99).
+template <class T>
+ORIENT_DETAIL_ALWAYS_INLINE T flip_sign_if_negative(T t, T d) noexcept {
+#if defined(__clang__)
+  if constexpr (std::is_same_v<T, float>) {
+    const __m128 sign = _mm_and_ps(_mm_set_ss(d), _mm_set_ss(-0.0f));
+    return _mm_cvtss_f32(_mm_xor_ps(_mm_set_ss(t), sign));
+  } else {
+    const __m128d sign = _mm_and_pd(_mm_set_sd(d), _mm_set_sd(-0.0));
+    return _mm_cvtsd_f64(_mm_xor_pd(_mm_set_sd(t), sign));
+  }
+#else
+  return t * std::copysign(T(1), d);
+#endif
+}
+
 ORIENT_DETAIL_ALWAYS_INLINE quat<float> nlerp_simd(const quat<float>& q0, const quat<float>& q1,
                                                    float t) noexcept {
   static_assert(sizeof(quat<float>) == 4 * sizeof(float));
   const __m128 a0 = _mm_loadu_ps(&q0.x), a1 = _mm_loadu_ps(&q1.x);
   const float d = sum_lanes(_mm_mul_ps(a0, a1));
-  const float b = t * std::copysign(1.0f, d + 0.0f);
+  const float b = flip_sign_if_negative(t, d + 0.0f);
   const __m128 m =
       _mm_add_ps(_mm_mul_ps(_mm_set1_ps(1.0f - t), a0), _mm_mul_ps(_mm_set1_ps(b), a1));
   const float n2 = sum_lanes(_mm_mul_ps(m, m));
@@ -61,7 +82,7 @@ ORIENT_DETAIL_ALWAYS_INLINE quat<double> nlerp_simd(const quat<double>& q0, cons
 #if defined(__AVX2__) && defined(__FMA__)
   const __m256d a0 = _mm256_loadu_pd(&q0.x), a1 = _mm256_loadu_pd(&q1.x);
   const double d = sum_lanes(_mm256_mul_pd(a0, a1));
-  const double b = t * std::copysign(1.0, d + 0.0);
+  const double b = flip_sign_if_negative(t, d + 0.0);
   const __m256d m =
       _mm256_fmadd_pd(_mm256_set1_pd(b), a1, _mm256_mul_pd(_mm256_set1_pd(1.0 - t), a0));
   const double n2 = sum_lanes(_mm256_mul_pd(m, m));
@@ -77,7 +98,7 @@ ORIENT_DETAIL_ALWAYS_INLINE quat<double> nlerp_simd(const quat<double>& q0, cons
   const __m128d x0 = _mm_loadu_pd(&q0.x), z0 = _mm_loadu_pd(&q0.z);
   const __m128d x1 = _mm_loadu_pd(&q1.x), z1 = _mm_loadu_pd(&q1.z);
   const double d = sum_lanes(_mm_mul_pd(x0, x1), _mm_mul_pd(z0, z1));
-  const double b = t * std::copysign(1.0, d + 0.0);
+  const double b = flip_sign_if_negative(t, d + 0.0);
   const __m128d av = _mm_set1_pd(1.0 - t), bv = _mm_set1_pd(b);
   const __m128d mx = _mm_add_pd(_mm_mul_pd(av, x0), _mm_mul_pd(bv, x1));
   const __m128d mz = _mm_add_pd(_mm_mul_pd(av, z0), _mm_mul_pd(bv, z1));
