@@ -505,8 +505,17 @@ TYPED_TEST(Batch, ScalarPathIsTheScalarFunctionBitForBit) {
   orient::rotate(P.a[0], v.data(), ov1.data(), n, batch_path::scalar);
   for (std::size_t i = 0; i < n; ++i) {
     EXPECT_EQ(o[i], orient::slerp(P.a[i], P.b[i], P.t[i])) << "i=" << i;
+#if defined(__FMA__)
+    // With FMA in the build g++ may contract q * v's sums differently in two inlined copies
+    // (the batch loop vectorizes, this one does not): -O2 -march=x86-64-v3 differs in the
+    // last bit. Bit for bit only where nothing can be contracted.
+    const long double tl = 2 * std::numeric_limits<T>::epsilon() * orient::length(v[i]);
+    EXPECT_TRUE(orient_test::near(ov[i], P.a[i] * v[i], tl)) << "i=" << i;
+    EXPECT_TRUE(orient_test::near(ov1[i], P.a[0] * v[i], tl)) << "i=" << i;
+#else
     EXPECT_EQ(ov[i], P.a[i] * v[i]) << "i=" << i;
     EXPECT_EQ(ov1[i], P.a[0] * v[i]) << "i=" << i;
+#endif
   }
 }
 
