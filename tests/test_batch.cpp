@@ -394,12 +394,7 @@ TYPED_TEST(Batch, ToQuatOfMatricesIsTheScalarFunctionToTheBit) {
       orient::to_quat(in.data(), out.data(), n, path);
       for (std::size_t i = 0; i < n; ++i) {
         const quat<T> expect = orient::to_quat(in[i]);
-        // the same value with the same sign (of zero too), or NaN for NaN
-        const auto same = [](T a, T b) {
-          return std::isnan(a) ? std::isnan(b) : a == b && std::signbit(a) == std::signbit(b);
-        };
-        ASSERT_TRUE(same(out[i].x, expect.x) && same(out[i].y, expect.y) &&
-                    same(out[i].z, expect.z) && same(out[i].w, expect.w))
+        ASSERT_TRUE(orient_test::same_value(out[i], expect))
             << "n=" << n << " i=" << i << " got " << out[i].x << " " << out[i].y << " " << out[i].z
             << " " << out[i].w;
       }

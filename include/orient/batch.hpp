@@ -385,10 +385,15 @@ ORIENT_DETAIL_AVX2 inline v3<V> rotate_lanes(const v4<V>& q, const v3<V>& v) noe
           fma(two, fma(q.w, tz, fms(q.x, ty, q.y * tx)), v.z)};
 }
 
-template <class T, std::size_t n, class V>
+/// c[0] u^(n−1) + ... + c[n−1] on lanes (Horner), the coefficients converted to the lanes'
+/// type (float coefficients are exact in double lanes). With m < n, the first m only.
+template <std::size_t m = 0, class T, std::size_t n, class V>
 ORIENT_DETAIL_AVX2 inline V horner_lanes(const T (&c)[n], V u) noexcept {
-  V r = splat(c[0], V{});
-  for (std::size_t i = 1; i < n; ++i) r = fma(r, u, splat(c[i], V{}));
+  constexpr std::size_t used = m == 0 ? n : m;
+  static_assert(used >= 1 && used <= n);
+  using S = typename V::scalar;
+  V r = splat(static_cast<S>(c[0]), V{});
+  for (std::size_t i = 1; i < used; ++i) r = fma(r, u, splat(static_cast<S>(c[i]), V{}));
   return r;
 }
 
@@ -597,11 +602,6 @@ ORIENT_DETAIL_AVX2 inline void store_aos(quat<double>* p, const v4<f64x4>& q) no
   _mm256_storeu_pd(scalars<double>(p, 4), _mm256_unpackhi_pd(t0, t1));
   _mm256_storeu_pd(scalars<double>(p, 8), _mm256_unpacklo_pd(t2, t3));
   _mm256_storeu_pd(scalars<double>(p, 12), _mm256_unpackhi_pd(t2, t3));
-}
-
-template <class V, class T>
-ORIENT_DETAIL_AVX2 inline v4<V> splat_quat(const quat<T>& q) noexcept {
-  return {splat(q.x, V{}), splat(q.y, V{}), splat(q.z, V{}), splat(q.w, V{})};
 }
 
 /// One matrix with each entry in every lane (columns, as mat3).
@@ -1282,15 +1282,6 @@ struct lanes_of_double<f32x16> {
 };
 #endif
 
-/// c[0] u^(m−1) + ... + c[m−1]: the first m coefficients, in double lanes.
-template <std::size_t m, class C, std::size_t n, class D>
-ORIENT_DETAIL_AVX2 inline D horner_first(const C (&c)[n], D u) noexcept {
-  static_assert(m >= 1 && m <= n);
-  D r = splat(static_cast<double>(c[0]), D{});
-  for (std::size_t i = 1; i < m; ++i) r = fma(r, u, splat(static_cast<double>(c[i]), D{}));
-  return r;
-}
-
 template <class D>
 struct sc_lanes {
   D s, c;
@@ -1308,7 +1299,7 @@ ORIENT_DETAIL_AVX2 inline sc_lanes<D> sincos_half(D x) noexcept {
   r = fnma(k, splat(P::pio2_3, D{}), r);    // in [−π/4, π/4] + tiny
   const D u = r * r;
   constexpr std::size_t ns = std::size(trig_poly<T>::sin_c);
-  D s = bit_or(fma(r * u, horner_first<ns - 1>(trig_poly<T>::sin_c, u), r), sign_of(r));
+  D s = bit_or(fma(r * u, horner_lanes<ns - 1>(trig_poly<T>::sin_c, u), r), sign_of(r));
   D c;
   if constexpr (std::is_same_v<T, double>) {
     // 1 − r²/2 carried exactly, as there
@@ -1319,9 +1310,9 @@ ORIENT_DETAIL_AVX2 inline sc_lanes<D> sincos_half(D x) noexcept {
     const D w = one - hu;
     const D w_error = (one - w) - hu;
     const D low = fma(splat(trig_poly<double>::cos_u_excess, D{}), u, fnma(half, u_low, w_error));
-    c = w + fma(u * u, horner_first<nc - 2>(trig_poly<double>::cos_c, u), low);
+    c = w + fma(u * u, horner_lanes<nc - 2>(trig_poly<double>::cos_c, u), low);
   } else {
-    c = horner_first<std::size(trig_poly<T>::cos_c)>(trig_poly<T>::cos_c, u);
+    c = horner_lanes(trig_poly<T>::cos_c, u);
   }
   to_quadrant(shifted, s, c);
   return {s, c};

@@ -38,7 +38,7 @@ ORIENT_DETAIL_ALWAYS_INLINE double sum_lanes(__m256d v) noexcept {
 
 /// t with its sign flipped where d's sign bit is set: t · copysign(1, d), the same value for
 /// every t and d, NaN included. clang++ gets one xor on the sign bit (measured in a
-/// min-of-4,000 harness, n = 1,024, nlerp/GLM: -O2 double 1.09-1.10 -> 1.02-1.04, native
+/// min-of-4,000 harness, n = 1,024, nlerp/GLM: -O2 double 1.07-1.10 -> 1.02-1.04, native
 /// float 0.84 -> 0.78); g++ keeps the multiply, which it compiles better (the xor form:
 /// -O2 float 0.86 -> 0.99).
 template <class T>
