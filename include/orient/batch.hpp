@@ -148,8 +148,12 @@ namespace batch {
 // d = dot(a, b); b' = −b when d < 0. With the chord lengths s = |a − b'| = 2 sin(θ/2) and
 // c = |a + b'| = 2 cos(θ/2) (both accurate; no acos of a rounded dot), θ = 2 atan(s/c)
 // ∈ [0, π/2], where s/c ∈ [0, 1] and c ≥ √2. The weights are written with sinc so that
-// θ → 0 needs no branch: w0 = (1−t)·sinc((1−t)θ)/sinc θ, w1 = t·sinc(tθ)/sinc θ (divided,
-// not multiplied by a reciprocal, so t = 0 and t = 1 give a and b' bit for bit).
+// θ → 0 needs no branch: w0 = (1−t)·sinc((1−t)θ)·(θ/sin θ), w1 = t·sinc(tθ)·(θ/sin θ), and
+// θ/sin θ needs no third polynomial: sin θ = 2 sin(θ/2) cos(θ/2) = 2sc/(s² + c²), so it is
+// (s² + c²)·θ/(2sc), or (s² + c²)·A/c² with A = atan(r)/r below the cut (θ = 2rA there,
+// r = s/c), which is 1 at θ = 0. A common factor of both weights changes the length of the
+// result, not its direction. t = 0 and t = 1 select the weights 1 and 0, so they give a
+// and b' bit for bit.
 // atan is reduced to |r| ≤ tan(π/8) (r = (x − 1)/(x + 1) + π/4 above it) and both atan(r)/r
 // and sinc are polynomials in the square, Chebyshev fits on the whole reduced domain.
 // With the coefficients as stored (test_batch measures them against long double):
@@ -303,6 +307,9 @@ ORIENT_DETAIL_AVX2 inline f32x8 select_gt(f32x8 a, f32x8 b, f32x8 x, f32x8 y) no
 ORIENT_DETAIL_AVX2 inline f32x8 select_ge(f32x8 a, f32x8 b, f32x8 x, f32x8 y) noexcept {
   return {_mm256_blendv_ps(y.v, x.v, _mm256_cmp_ps(a.v, b.v, _CMP_GE_OQ))};
 }
+ORIENT_DETAIL_AVX2 inline f32x8 select_eq(f32x8 a, f32x8 b, f32x8 x, f32x8 y) noexcept {
+  return {_mm256_blendv_ps(y.v, x.v, _mm256_cmp_ps(a.v, b.v, _CMP_EQ_OQ))};
+}
 /// True when every lane of t is in [0, 1] (NaN is not).
 ORIENT_DETAIL_AVX2 inline bool all_unit_interval(f32x8 t) noexcept {
   const __m256 in = _mm256_and_ps(_mm256_cmp_ps(t.v, _mm256_setzero_ps(), _CMP_GE_OQ),
@@ -358,6 +365,9 @@ ORIENT_DETAIL_AVX2 inline f64x4 select_gt(f64x4 a, f64x4 b, f64x4 x, f64x4 y) no
 ORIENT_DETAIL_AVX2 inline f64x4 select_ge(f64x4 a, f64x4 b, f64x4 x, f64x4 y) noexcept {
   return {_mm256_blendv_pd(y.v, x.v, _mm256_cmp_pd(a.v, b.v, _CMP_GE_OQ))};
 }
+ORIENT_DETAIL_AVX2 inline f64x4 select_eq(f64x4 a, f64x4 b, f64x4 x, f64x4 y) noexcept {
+  return {_mm256_blendv_pd(y.v, x.v, _mm256_cmp_pd(a.v, b.v, _CMP_EQ_OQ))};
+}
 ORIENT_DETAIL_AVX2 inline bool all_unit_interval(f64x4 t) noexcept {
   const __m256d in = _mm256_and_pd(_mm256_cmp_pd(t.v, _mm256_setzero_pd(), _CMP_GE_OQ),
                                    _mm256_cmp_pd(t.v, _mm256_set1_pd(1.0), _CMP_LE_OQ));
@@ -412,20 +422,22 @@ ORIENT_DETAIL_AVX2 inline v4<V> slerp_lanes(const v4<V>& a, const v4<V>& b0, V t
   const v4<V> b{flip(b0.x, m), flip(b0.y, m), flip(b0.z, m), flip(b0.w, m)};
   const V mx = a.x - b.x, my = a.y - b.y, mz = a.z - b.z, mw = a.w - b.w;
   const V px = a.x + b.x, py = a.y + b.y, pz = a.z + b.z, pw = a.w + b.w;
-  const V s = sqrt(fma(mx, mx, fma(my, my, fma(mz, mz, mw * mw))));
-  const V c = sqrt(fma(px, px, fma(py, py, fma(pz, pz, pw * pw))));
-  const V big_num = s - c, big_den = s + c;
-  const V cut = c * splat(T(0.41421356237309504880), V{});
-  const V r = select_gt(s, cut, big_num, s) / select_gt(s, cut, big_den, c);
-  const V off = select_gt(s, cut, splat(T(0.78539816339744830962), V{}), splat(T(0), V{}));
-  const V half = fma(r, horner_lanes(poly<T>::atan_c, r * r), off);
+  const V s2 = fma(mx, mx, fma(my, my, fma(mz, mz, mw * mw)));
+  const V c2 = fma(px, px, fma(py, py, fma(pz, pz, pw * pw)));
+  const V sq = sqrt(s2), cq = sqrt(c2);
+  const V sc = sq * cq, sum = s2 + c2, two_sc = sc + sc;
+  const V cut = c2 * splat(T(0.17157287525380990239), V{});
+  const V r = select_gt(s2, cut, sq - cq, sq) / select_gt(s2, cut, sq + cq, cq);
+  const V off = select_gt(s2, cut, splat(T(0.78539816339744830962), V{}), splat(T(0), V{}));
+  const V at = horner_lanes(poly<T>::atan_c, r * r);
+  const V half = fma(r, at, off);
   const V theta = half + half;
   const V one = splat(T(1), V{});
   const V u = one - t;
-  const V k = horner_lanes(poly<T>::sinc_c, theta * theta);
+  const V ik = sum * select_gt(s2, cut, theta, at) / select_gt(s2, cut, two_sc, c2);
   const V x0 = u * theta, x1 = t * theta;
-  const V w0 = u * horner_lanes(poly<T>::sinc_c, x0 * x0) / k;
-  const V w1 = t * horner_lanes(poly<T>::sinc_c, x1 * x1) / k;
+  const V w0 = select_eq(t, splat(T(0), V{}), one, u * horner_lanes(poly<T>::sinc_c, x0 * x0) * ik);
+  const V w1 = select_eq(u, splat(T(0), V{}), one, t * horner_lanes(poly<T>::sinc_c, x1 * x1) * ik);
   return {fma(w0, a.x, w1 * b.x), fma(w0, a.y, w1 * b.y), fma(w0, a.z, w1 * b.z),
           fma(w0, a.w, w1 * b.w)};
 }
@@ -692,6 +704,9 @@ inline f32x16 select_gt(f32x16 a, f32x16 b, f32x16 x, f32x16 y) noexcept {
 inline f32x16 select_ge(f32x16 a, f32x16 b, f32x16 x, f32x16 y) noexcept {
   return {_mm512_mask_blend_ps(_mm512_cmp_ps_mask(a.v, b.v, _CMP_GE_OQ), y.v, x.v)};
 }
+inline f32x16 select_eq(f32x16 a, f32x16 b, f32x16 x, f32x16 y) noexcept {
+  return {_mm512_mask_blend_ps(_mm512_cmp_ps_mask(a.v, b.v, _CMP_EQ_OQ), y.v, x.v)};
+}
 inline bool all_unit_interval(f32x16 t) noexcept {
   return (_mm512_cmp_ps_mask(t.v, _mm512_setzero_ps(), _CMP_GE_OQ) &
           _mm512_cmp_ps_mask(t.v, _mm512_set1_ps(1.0f), _CMP_LE_OQ)) == 0xffff;
@@ -724,6 +739,9 @@ inline f64x8 select_gt(f64x8 a, f64x8 b, f64x8 x, f64x8 y) noexcept {
 }
 inline f64x8 select_ge(f64x8 a, f64x8 b, f64x8 x, f64x8 y) noexcept {
   return {_mm512_mask_blend_pd(_mm512_cmp_pd_mask(a.v, b.v, _CMP_GE_OQ), y.v, x.v)};
+}
+inline f64x8 select_eq(f64x8 a, f64x8 b, f64x8 x, f64x8 y) noexcept {
+  return {_mm512_mask_blend_pd(_mm512_cmp_pd_mask(a.v, b.v, _CMP_EQ_OQ), y.v, x.v)};
 }
 inline bool all_unit_interval(f64x8 t) noexcept {
   return (_mm512_cmp_pd_mask(t.v, _mm512_setzero_pd(), _CMP_GE_OQ) &
@@ -1570,7 +1588,7 @@ void slerp_aos(const quat<T>* a, const quat<T>* b, const T* t, std::size_t t_ste
 /// out[i] = slerp(a[i], b[i], t) for i < n (shortest arc, unit inputs).
 /// Worst rotation-angle error against a long-double reference (bench/accuracy.cpp, 10⁶
 /// pairs: random, nearly equal, nearly opposite; t in [0, 1]): AVX2 and AVX-512 lanes float 3.6e-7
-/// rad, double 5.9e-16 rad (GLM's slerp on the same pairs: 3.8e-7 and 6.5e-16); the scalar path is
+/// rad, double 6.0e-16 rad (GLM's slerp on the same pairs: 3.8e-7 and 6.5e-16); the scalar path is
 /// orient::slerp (float 2.0e-7, double 5.6e-16). Lanes with t outside [0, 1] use orient::slerp too.
 template <class T>
 void slerp(const quat<T>* a, const quat<T>* b, detail::non_deduced_t<T> t, quat<T>* out,
