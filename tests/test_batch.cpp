@@ -535,6 +535,35 @@ TYPED_TEST(Batch, SlerpEndpointsAreExact) {
   }
 }
 
+// The kernels run in blocks of registers in two passes, in pairs of registers, one
+// register at a time and on a padded copy for the tail: each must give a pair the same bits.
+TYPED_TEST(Batch, SlerpGivesAPairTheSameBitsAtEveryPosition) {
+  using T = TypeParam;
+  const pairs<T> P(37, 24);  // 37: coprime with every block and register size
+  const std::size_t k = P.a.size(), n = k * 41;
+  std::vector<quat<T>> a(n), b(n);
+  std::vector<T> t(n);
+  for (std::size_t i = 0; i < n; ++i) a[i] = P.a[i % k], b[i] = P.b[i % k], t[i] = P.t[i % k];
+  const auto same = [](const quat<T>& p, const quat<T>& q) {
+    return orient_test::same_value(p.x, q.x) && orient_test::same_value(p.y, q.y) &&
+           orient_test::same_value(p.z, q.z) && orient_test::same_value(p.w, q.w);
+  };
+  for (batch_path path : paths) {
+    std::vector<quat<T>> out(n), out1(n), fast(n);
+    orient::slerp(a.data(), b.data(), t.data(), out.data(), n, path);
+    orient::slerp(a.data(), b.data(), T(0.3), out1.data(), n, path);
+    orient::slerp_fast(a.data(), b.data(), t.data(), fast.data(), n, path);
+    orient::quat_soa<T> sa(a.data(), n), sb(b.data(), n), so(n);
+    orient::slerp(sa, sb, t, so, path);
+    for (std::size_t i = k; i < n; ++i) {
+      ASSERT_TRUE(same(out[i], out[i % k])) << batch_path_name(path) << " i=" << i;
+      ASSERT_TRUE(same(out1[i], out1[i % k])) << batch_path_name(path) << " i=" << i;
+      ASSERT_TRUE(same(fast[i], fast[i % k])) << batch_path_name(path) << " i=" << i;
+      ASSERT_TRUE(same(so.get(i), so.get(i % k))) << batch_path_name(path) << " i=" << i;
+    }
+  }
+}
+
 TYPED_TEST(Batch, SlerpEqualAndOppositeGiveTheInput) {
   using T = TypeParam;
   orient_test::rng<T> r(23);

@@ -414,11 +414,18 @@ ORIENT_DETAIL_AVX2 inline V dot_unfused(const v4<V>& a, const v4<V>& b) noexcept
   return ((rounded(a.x * b.x) + rounded(a.y * b.y)) + rounded(a.z * b.z)) + rounded(a.w * b.w);
 }
 
-/// slerp_one on lanes, for t in [0, 1] in every lane (the caller checks).
+/// slerp_one on lanes in two parts, for the blocked loops (below): the angle, which ends in
+/// the square roots, the division and the atan polynomial, and the weights and the result.
+template <class V>
+struct slerp_angle {
+  V sign;   // −0 where dot(a, b) < 0 (b is negated there), else +0
+  V theta;  // the angle between a and ±b
+  V ik;     // θ / sin θ
+};
 template <class T, class V>
-ORIENT_DETAIL_AVX2 inline v4<V> slerp_lanes(const v4<V>& a, const v4<V>& b0, V t) noexcept {
-  const V d = dot_unfused(a, b0);
-  const V m = sign_mask_if_negative(d);
+ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE slerp_angle<V> slerp_angle_lanes(
+    const v4<V>& a, const v4<V>& b0) noexcept {
+  const V m = sign_mask_if_negative(dot_unfused(a, b0));
   const v4<V> b{flip(b0.x, m), flip(b0.y, m), flip(b0.z, m), flip(b0.w, m)};
   const V mx = a.x - b.x, my = a.y - b.y, mz = a.z - b.z, mw = a.w - b.w;
   const V px = a.x + b.x, py = a.y + b.y, pz = a.z + b.z, pw = a.w + b.w;
@@ -432,14 +439,28 @@ ORIENT_DETAIL_AVX2 inline v4<V> slerp_lanes(const v4<V>& a, const v4<V>& b0, V t
   const V at = horner_lanes(poly<T>::atan_c, r * r);
   const V half = fma(r, at, off);
   const V theta = half + half;
-  const V one = splat(T(1), V{});
-  const V u = one - t;
   const V ik = sum * select_gt(s2, cut, theta, at) / select_gt(s2, cut, two_sc, c2);
-  const V x0 = u * theta, x1 = t * theta;
-  const V w0 = select_eq(t, splat(T(0), V{}), one, u * horner_lanes(poly<T>::sinc_c, x0 * x0) * ik);
-  const V w1 = select_eq(u, splat(T(0), V{}), one, t * horner_lanes(poly<T>::sinc_c, x1 * x1) * ik);
+  return {m, theta, ik};
+}
+template <class T, class V>
+ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE v4<V> slerp_weights_lanes(const v4<V>& a,
+                                                                         const v4<V>& b0,
+                                                                         const slerp_angle<V>& g,
+                                                                         V t) noexcept {
+  const v4<V> b{flip(b0.x, g.sign), flip(b0.y, g.sign), flip(b0.z, g.sign), flip(b0.w, g.sign)};
+  const V one = splat(T(1), V{}), zero = splat(T(0), V{});
+  const V u = one - t;
+  const V x0 = u * g.theta, x1 = t * g.theta;
+  const V w0 = select_eq(t, zero, one, u * horner_lanes(poly<T>::sinc_c, x0 * x0) * g.ik);
+  const V w1 = select_eq(u, zero, one, t * horner_lanes(poly<T>::sinc_c, x1 * x1) * g.ik);
   return {fma(w0, a.x, w1 * b.x), fma(w0, a.y, w1 * b.y), fma(w0, a.z, w1 * b.z),
           fma(w0, a.w, w1 * b.w)};
+}
+/// slerp_one on lanes, for t in [0, 1] in every lane (the caller checks).
+template <class T, class V>
+ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE v4<V> slerp_lanes(const v4<V>& a, const v4<V>& b0,
+                                                                 V t) noexcept {
+  return slerp_weights_lanes<T>(a, b0, slerp_angle_lanes<T>(a, b0), t);
 }
 
 /// r·x^(I+1) + c[I]x^I + ... + c[0] on lanes: Horner's steps written out at compile time
@@ -1109,12 +1130,107 @@ ORIENT_DETAIL_AVX2 void rotate_aos_simd(const quat<T>* q, const vec3<T>* in, vec
   std::memcpy(static_cast<void*>(out + i), vb, (n - i) * sizeof(vec3<T>));
 }
 
+/// True when t[(i + k) · t_step] is in [0, 1] for the next `vectors` registers of lanes.
+template <class V, class T>
+ORIENT_DETAIL_AVX2 inline bool t_in_unit_interval(const T* t, std::size_t t_step, std::size_t i,
+                                                  std::size_t vectors) noexcept {
+  if (!t_step) return all_unit_interval(splat(*t, V{}));
+  bool in = true;
+  for (std::size_t j = 0; j < vectors; ++j)
+    in = in && all_unit_interval(load(t + i + j * V::n, V{}));
+  return in;
+}
+/// Lanes kept on the stack between the two passes of a block (aligned stores and loads).
+template <class V, class T>
+struct lanes_buffer {
+  alignas(64) T x[V::n], y[V::n], z[V::n], w[V::n];
+  ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void put(const v4<V>& v) noexcept {
+    store(x, v.x), store(y, v.y), store(z, v.z), store(w, v.w);
+  }
+  ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE v4<V> get() const noexcept {
+    return {load(x, V{}), load(y, V{}), load(z, V{}), load(w, V{})};
+  }
+};
+/// A register's slerp_angle on the stack (three arrays: a fourth, unused store in a shared
+/// lanes_buffer made the AoS loop 10% slower on one of the machine's cores).
+template <class V, class T>
+struct angle_buffer {
+  alignas(64) T sign[V::n], theta[V::n], ik[V::n];
+  ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void put(const slerp_angle<V>& g) noexcept {
+    store(sign, g.sign), store(theta, g.theta), store(ik, g.ik);
+  }
+  ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE slerp_angle<V> get() const noexcept {
+    return {load(sign, V{}), load(theta, V{}), load(ik, V{})};
+  }
+};
+
+// The accurate slerp in blocks of 8 registers, in two passes: the angles of all 8 (the
+// chain through the square roots, the division and the atan polynomial), then the weights
+// and results of all 8. One register's whole chain is about 185 cycles in double, more
+// than the out-of-order window overlaps across loop steps, while the multiply-adds,
+// square roots and divisions of a step need about a third of that; two shorter loops
+// overlap better. Harness min of 4,000 at n = 1,024, g++ native, ns per pair: double AoS
+// 3.87 -> 3.0-3.2, SoA 3.23 -> 2.7-3.0; float AoS 1.53 -> 1.19-1.29 (on the machine's
+// other core, whose timings ran slower throughout: double AoS 3.85 -> 3.63, float AoS
+// 1.50 -> 1.45). float SoA measured slower (1.15 -> 1.25-1.39) and keeps the plain loop.
+// The AoS pass keeps the transposed a and b on the stack for the second pass. Each lane
+// performs the same operations as slerp_lanes, so the results are the same to the bit.
+// Both return where they stopped: the end of the last whole block, or a block with a t
+// outside [0, 1], which the plain loops then take.
+inline constexpr std::size_t slerp_block = 8;
+
+template <class V, class T>
+ORIENT_DETAIL_AVX2 std::size_t slerp_aos_blocks(const quat<T>* a, const quat<T>* b, const T* t,
+                                                std::size_t t_step, quat<T>* out,
+                                                std::size_t n) noexcept {
+  constexpr std::size_t L = V::n, B = slerp_block;
+  std::size_t i = 0;
+  for (; i + B * L <= n; i += B * L) {
+    if (!t_in_unit_interval<V>(t, t_step, i, B)) break;
+    lanes_buffer<V, T> ab[B], bb[B];
+    angle_buffer<V, T> angle[B];
+    for (std::size_t j = 0; j < B; ++j) {
+      const v4<V> av = load_aos(a + i + j * L, V{}), bv = load_aos(b + i + j * L, V{});
+      ab[j].put(av), bb[j].put(bv), angle[j].put(slerp_angle_lanes<T>(av, bv));
+    }
+    for (std::size_t j = 0; j < B; ++j) {
+      const V tv = t_step ? load(t + i + j * L, V{}) : splat(*t, V{});
+      store_aos(out + i + j * L,
+                slerp_weights_lanes<T>(ab[j].get(), bb[j].get(), angle[j].get(), tv));
+    }
+  }
+  return i;
+}
+
+template <class V, class T>
+ORIENT_DETAIL_AVX2 std::size_t slerp_soa_blocks(const T* const a[4], const T* const b[4],
+                                                const T* t, std::size_t t_step, T* const o[4],
+                                                std::size_t n) noexcept {
+  constexpr std::size_t L = V::n, B = slerp_block;
+  std::size_t i = 0;
+  for (; i + B * L <= n; i += B * L) {
+    if (!t_in_unit_interval<V>(t, t_step, i, B)) break;
+    angle_buffer<V, T> angle[B];
+    for (std::size_t j = 0; j < B; ++j)
+      angle[j].put(slerp_angle_lanes<T>(load_soa(a, i + j * L, V{}), load_soa(b, i + j * L, V{})));
+    for (std::size_t j = 0; j < B; ++j) {  // o may be a or b: each reads its own lanes first
+      const V tv = t_step ? load(t + i + j * L, V{}) : splat(*t, V{});
+      store_soa(o, i + j * L,
+                slerp_weights_lanes<T>(load_soa(a, i + j * L, V{}), load_soa(b, i + j * L, V{}),
+                                       angle[j].get(), tv));
+    }
+  }
+  return i;
+}
+
 /// Slerp (kernel K) of AoS pairs; t is one value (t_step = 0) or an array (t_step = 1).
 template <class V, class K, class T>
 ORIENT_DETAIL_AVX2 void slerp_aos_simd(const quat<T>* a, const quat<T>* b, const T* t,
                                        std::size_t t_step, quat<T>* out, std::size_t n) noexcept {
   constexpr std::size_t L = V::n;
   std::size_t i = 0;
+  if constexpr (std::is_same_v<K, accurate_kernel>)
+    i = slerp_aos_blocks<V>(a, b, t, t_step, out, n);
   // Two vectors per step: their two long dependency chains (sqrt, division, polynomials)
   // interleave, which the core cannot do as well across loop iterations.
   for (; i + 2 * L <= n; i += 2 * L) {
@@ -1158,6 +1274,8 @@ ORIENT_DETAIL_AVX2 void slerp_soa_simd(const T* const a[4], const T* const b[4],
                                        std::size_t t_step, T* const o[4], std::size_t n) noexcept {
   constexpr std::size_t L = V::n;
   std::size_t i = 0;
+  if constexpr (std::is_same_v<K, accurate_kernel> && std::is_same_v<T, double>)
+    i = slerp_soa_blocks<V>(a, b, t, t_step, o, n);
   // Two vectors per step, as for AoS. (Loading the next two before storing these, as the
   // rotate loops do against 4K aliasing, measured slower here: registers spill.)
   for (; i + 2 * L <= n; i += 2 * L) {
