@@ -596,6 +596,36 @@ TYPED_TEST(Batch, SlerpExtrapolatesLikeScalar) {
   }
 }
 
+// One t outside [0, 1] in a single register (383: the last register of a block for every
+// lane type, 256: the first of one, 999: the tail) sends that register through the scalar
+// function and leaves the kernels to the rest: every pair still within the bounds.
+TYPED_TEST(Batch, SlerpOutsideUnitIntervalInOneRegister) {
+  using T = TypeParam;
+  const std::size_t n = 1000;
+  for (std::size_t at :
+       {std::size_t{256}, std::size_t{300}, std::size_t{383}, std::size_t{927}, std::size_t{999}}) {
+    pairs<T> P(n, 25);
+    for (std::size_t i = 0; i < n; ++i) P.t[i] = std::fmin(std::fmax(P.t[i], T(0)), T(1));
+    P.t[at] = T(1.5);
+    for (batch_path path : paths) {
+      std::vector<quat<T>> out(n);
+      orient::slerp(P.a.data(), P.b.data(), P.t.data(), out.data(), n, path);
+      orient::quat_soa<T> sa(P.a.data(), n), sb(P.b.data(), n), so(n);
+      orient::slerp(sa, sb, P.t, so, path);
+      for (std::size_t i = 0; i < n; ++i) {
+        for (const quat<T>& got : {out[i], so.get(i)}) {
+          const batch_error e = errors(P, i, P.t[i], got);
+          ASSERT_LE(e.ref, (i == at ? 4 : 1) * tol<T>::slerp_ref)
+              << batch_path_name(path) << " at=" << at << " i=" << i;
+          ASSERT_LE(e.scalar, tol<T>::slerp_vs_scalar)
+              << batch_path_name(path) << " at=" << at << " i=" << i;
+        }
+      }
+      EXPECT_EQ(out[at], orient::slerp(P.a[at], P.b[at], P.t[at])) << batch_path_name(path);
+    }
+  }
+}
+
 TYPED_TEST(Batch, NanInNanOut) {
   using T = TypeParam;
   const T nan = std::numeric_limits<T>::quiet_NaN();
@@ -762,24 +792,35 @@ TYPED_TEST(Batch, SlerpFastEndpointsEqualAndOpposite) {
 
 TYPED_TEST(Batch, SlerpInPlace) {
   using T = TypeParam;
-  const pairs<T> P(19, 36);
-  const std::size_t n = P.a.size();
-  for (batch_path path : paths) {
-    std::vector<quat<T>> fa = P.a, sa = P.a, fb = P.b;
-    orient::slerp_fast(fa.data(), P.b.data(), P.t.data(), fa.data(), n, path);  // out == a
-    orient::slerp_fast(P.a.data(), fb.data(), T(0.25), fb.data(), n, path);     // out == b
-    orient::slerp(sa.data(), P.b.data(), P.t.data(), sa.data(), n, path);
-    orient::quat_soa<T> s(P.a.data(), n), sb(P.b.data(), n);
-    orient::slerp_fast(s, sb, P.t, s, path);
-    std::vector<quat<T>> ef(n), ef1(n), es(n);
-    orient::slerp_fast(P.a.data(), P.b.data(), P.t.data(), ef.data(), n, path);
-    orient::slerp_fast(P.a.data(), P.b.data(), T(0.25), ef1.data(), n, path);
-    orient::slerp(P.a.data(), P.b.data(), P.t.data(), es.data(), n, path);
-    for (std::size_t i = 0; i < n; ++i) {
-      EXPECT_EQ(fa[i], ef[i]) << "i=" << i;
-      EXPECT_EQ(fb[i], ef1[i]) << "i=" << i;
-      EXPECT_EQ(sa[i], es[i]) << "i=" << i;
-      EXPECT_EQ(s.get(i), ef[i]) << "i=" << i;
+  // 19: every loop but the blocks; 333: the blocks too (up to 128 pairs each), then the rest
+  for (std::size_t n : {std::size_t{19}, std::size_t{333}}) {
+    const pairs<T> P(n, 36);
+    for (batch_path path : paths) {
+      std::vector<quat<T>> fa = P.a, sa = P.a, fb = P.b, sb1 = P.b;
+      orient::slerp_fast(fa.data(), P.b.data(), P.t.data(), fa.data(), n, path);  // out == a
+      orient::slerp_fast(P.a.data(), fb.data(), T(0.25), fb.data(), n, path);     // out == b
+      orient::slerp(sa.data(), P.b.data(), P.t.data(), sa.data(), n, path);
+      orient::slerp(P.a.data(), sb1.data(), T(0.25), sb1.data(), n, path);
+      orient::quat_soa<T> s(P.a.data(), n), sb(P.b.data(), n);
+      orient::slerp_fast(s, sb, P.t, s, path);
+      orient::quat_soa<T> xa(P.a.data(), n), xb(P.b.data(), n), ya(P.a.data(), n),
+          yb(P.b.data(), n);
+      orient::slerp(xa, xb, P.t, xa, path);  // accurate, SoA, o == a
+      orient::slerp(ya, yb, P.t, yb, path);  // o == b
+      std::vector<quat<T>> ef(n), ef1(n), es(n), es1(n);
+      orient::slerp_fast(P.a.data(), P.b.data(), P.t.data(), ef.data(), n, path);
+      orient::slerp_fast(P.a.data(), P.b.data(), T(0.25), ef1.data(), n, path);
+      orient::slerp(P.a.data(), P.b.data(), P.t.data(), es.data(), n, path);
+      orient::slerp(P.a.data(), P.b.data(), T(0.25), es1.data(), n, path);
+      for (std::size_t i = 0; i < n; ++i) {
+        EXPECT_EQ(fa[i], ef[i]) << "n=" << n << " i=" << i;
+        EXPECT_EQ(fb[i], ef1[i]) << "n=" << n << " i=" << i;
+        EXPECT_EQ(sa[i], es[i]) << "n=" << n << " i=" << i;
+        EXPECT_EQ(sb1[i], es1[i]) << "n=" << n << " i=" << i;
+        EXPECT_EQ(s.get(i), ef[i]) << "n=" << n << " i=" << i;
+        EXPECT_EQ(xa.get(i), es[i]) << "n=" << n << " i=" << i;
+        EXPECT_EQ(yb.get(i), es[i]) << "n=" << n << " i=" << i;
+      }
     }
   }
 }

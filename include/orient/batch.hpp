@@ -418,9 +418,9 @@ ORIENT_DETAIL_AVX2 inline V dot_unfused(const v4<V>& a, const v4<V>& b) noexcept
 /// the square roots, the division and the atan polynomial, and the weights and the result.
 template <class V>
 struct slerp_angle {
-  V sign;   // −0 where dot(a, b) < 0 (b is negated there), else +0
-  V theta;  // the angle between a and ±b
-  V ik;     // θ / sin θ
+  V flip_mask;       // −0 where dot(a, b) < 0 (b is negated there), else +0
+  V theta;           // the angle between a and ±b
+  V theta_over_sin;  // θ / sin θ
 };
 template <class T, class V>
 ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE slerp_angle<V> slerp_angle_lanes(
@@ -439,20 +439,23 @@ ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE slerp_angle<V> slerp_angle_lanes(
   const V at = horner_lanes(poly<T>::atan_c, r * r);
   const V half = fma(r, at, off);
   const V theta = half + half;
-  const V ik = sum * select_gt(s2, cut, theta, at) / select_gt(s2, cut, two_sc, c2);
-  return {m, theta, ik};
+  const V theta_over_sin = sum * select_gt(s2, cut, theta, at) / select_gt(s2, cut, two_sc, c2);
+  return {m, theta, theta_over_sin};
 }
 template <class T, class V>
 ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE v4<V> slerp_weights_lanes(const v4<V>& a,
                                                                          const v4<V>& b0,
                                                                          const slerp_angle<V>& g,
                                                                          V t) noexcept {
-  const v4<V> b{flip(b0.x, g.sign), flip(b0.y, g.sign), flip(b0.z, g.sign), flip(b0.w, g.sign)};
+  const V m = g.flip_mask;
+  const v4<V> b{flip(b0.x, m), flip(b0.y, m), flip(b0.z, m), flip(b0.w, m)};
   const V one = splat(T(1), V{}), zero = splat(T(0), V{});
   const V u = one - t;
   const V x0 = u * g.theta, x1 = t * g.theta;
-  const V w0 = select_eq(t, zero, one, u * horner_lanes(poly<T>::sinc_c, x0 * x0) * g.ik);
-  const V w1 = select_eq(u, zero, one, t * horner_lanes(poly<T>::sinc_c, x1 * x1) * g.ik);
+  const V w0 =
+      select_eq(t, zero, one, u * horner_lanes(poly<T>::sinc_c, x0 * x0) * g.theta_over_sin);
+  const V w1 =
+      select_eq(u, zero, one, t * horner_lanes(poly<T>::sinc_c, x1 * x1) * g.theta_over_sin);
   return {fma(w0, a.x, w1 * b.x), fma(w0, a.y, w1 * b.y), fma(w0, a.z, w1 * b.z),
           fma(w0, a.w, w1 * b.w)};
 }
@@ -1130,7 +1133,13 @@ ORIENT_DETAIL_AVX2 void rotate_aos_simd(const quat<T>* q, const vec3<T>* in, vec
   std::memcpy(static_cast<void*>(out + i), vb, (n - i) * sizeof(vec3<T>));
 }
 
-/// True when t[(i + k) · t_step] is in [0, 1] for the next `vectors` registers of lanes.
+/// The t of the register at i: t[i..] (t_step = 1) or the one t (t_step = 0).
+template <class V, class T>
+ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE V t_lanes(const T* t, std::size_t t_step,
+                                                         std::size_t i) noexcept {
+  return t_step ? load(t + i, V{}) : splat(*t, V{});
+}
+/// True when every t of the `vectors` registers from i is in [0, 1].
 template <class V, class T>
 ORIENT_DETAIL_AVX2 inline bool t_in_unit_interval(const T* t, std::size_t t_step, std::size_t i,
                                                   std::size_t vectors) noexcept {
@@ -1140,118 +1149,77 @@ ORIENT_DETAIL_AVX2 inline bool t_in_unit_interval(const T* t, std::size_t t_step
     in = in && all_unit_interval(load(t + i + j * V::n, V{}));
   return in;
 }
-/// Lanes kept on the stack between the two passes of a block (aligned stores and loads).
-template <class V, class T>
-struct lanes_buffer {
-  alignas(64) T x[V::n], y[V::n], z[V::n], w[V::n];
-  ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void put(const v4<V>& v) noexcept {
-    store(x, v.x), store(y, v.y), store(z, v.z), store(w, v.w);
-  }
-  ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE v4<V> get() const noexcept {
-    return {load(x, V{}), load(y, V{}), load(z, V{}), load(w, V{})};
-  }
-};
-/// A register's slerp_angle on the stack (three arrays: a fourth, unused store in a shared
-/// lanes_buffer made the AoS loop 10% slower on one of the machine's cores).
-template <class V, class T>
-struct angle_buffer {
-  alignas(64) T sign[V::n], theta[V::n], ik[V::n];
-  ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void put(const slerp_angle<V>& g) noexcept {
-    store(sign, g.sign), store(theta, g.theta), store(ik, g.ik);
-  }
-  ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE slerp_angle<V> get() const noexcept {
-    return {load(sign, V{}), load(theta, V{}), load(ik, V{})};
-  }
-};
 
-// The accurate slerp in blocks of 8 registers, in two passes: the angles of all 8 (the
-// chain through the square roots, the division and the atan polynomial), then the weights
-// and results of all 8. One register's whole chain is about 185 cycles in double, more
-// than the out-of-order window overlaps across loop steps, while the multiply-adds,
-// square roots and divisions of a step need about a third of that; two shorter loops
-// overlap better. Harness min of 4,000 at n = 1,024, g++ native, ns per pair: double AoS
-// 3.87 -> 3.0-3.2, SoA 3.23 -> 2.7-3.0; float AoS 1.53 -> 1.19-1.29 (on the machine's
-// other core, whose timings ran slower throughout: double AoS 3.85 -> 3.63, float AoS
-// 1.50 -> 1.45). float SoA measured slower (1.15 -> 1.25-1.39) and keeps the plain loop.
-// The AoS pass keeps the transposed a and b on the stack for the second pass. Each lane
-// performs the same operations as slerp_lanes, so the results are the same to the bit.
-// Both return where they stopped: the end of the last whole block, or a block with a t
-// outside [0, 1], which the plain loops then take.
+// The slerp loops, AoS and SoA alike (a register holds L = V::n pairs):
+// 1. the accurate kernel in blocks of 8 registers, in two passes: the angles of all 8
+//    (the chain through the square roots, the division and the atan polynomial), then
+//    the weights and results of all 8. One register's whole chain is about 185 cycles in
+//    double, more than the out-of-order window overlaps across loop steps, while its
+//    arithmetic needs about a third of that; two shorter loops overlap better
+//    (docs/performance.md has the figures). AoS keeps the transposed a and b for the
+//    second pass. float SoA measured slower so and skips this loop;
+// 2. two registers per step, whose chains interleave;
+// 3. one register per step;
+// 4. the last pairs, through one register on a padded copy.
+// Every lane performs slerp_lanes' operations, so a pair gets the same bits in every loop.
+// A block or step with a t outside [0, 1] goes through the one-register step, which takes
+// such lanes through the scalar function, and the loop goes on.
 inline constexpr std::size_t slerp_block = 8;
 
-template <class V, class T>
-ORIENT_DETAIL_AVX2 std::size_t slerp_aos_blocks(const quat<T>* a, const quat<T>* b, const T* t,
-                                                std::size_t t_step, quat<T>* out,
-                                                std::size_t n) noexcept {
-  constexpr std::size_t L = V::n, B = slerp_block;
-  std::size_t i = 0;
-  for (; i + B * L <= n; i += B * L) {
-    if (!t_in_unit_interval<V>(t, t_step, i, B)) break;
-    lanes_buffer<V, T> ab[B], bb[B];
-    angle_buffer<V, T> angle[B];
-    for (std::size_t j = 0; j < B; ++j) {
-      const v4<V> av = load_aos(a + i + j * L, V{}), bv = load_aos(b + i + j * L, V{});
-      ab[j].put(av), bb[j].put(bv), angle[j].put(slerp_angle_lanes<T>(av, bv));
-    }
-    for (std::size_t j = 0; j < B; ++j) {
-      const V tv = t_step ? load(t + i + j * L, V{}) : splat(*t, V{});
-      store_aos(out + i + j * L,
-                slerp_weights_lanes<T>(ab[j].get(), bb[j].get(), angle[j].get(), tv));
-    }
+/// Step 3 for AoS pairs: one register at i.
+template <class V, class K, class T>
+ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void slerp_aos_register(const quat<T>* a,
+                                                                       const quat<T>* b, const T* t,
+                                                                       std::size_t t_step,
+                                                                       quat<T>* out,
+                                                                       std::size_t i) noexcept {
+  constexpr std::size_t L = V::n;
+  const V tv = t_lanes<V>(t, t_step, i);
+  if (!K::unit_t_only || all_unit_interval(tv)) {
+    store_aos(out + i,
+              lane_kernel<K>::template lanes<T>(load_aos(a + i, V{}), load_aos(b + i, V{}), tv));
+  } else {
+    for (std::size_t k = i; k < i + L; ++k) out[k] = K::one(a[k], b[k], t[k * t_step]);
   }
-  return i;
-}
-
-template <class V, class T>
-ORIENT_DETAIL_AVX2 std::size_t slerp_soa_blocks(const T* const a[4], const T* const b[4],
-                                                const T* t, std::size_t t_step, T* const o[4],
-                                                std::size_t n) noexcept {
-  constexpr std::size_t L = V::n, B = slerp_block;
-  std::size_t i = 0;
-  for (; i + B * L <= n; i += B * L) {
-    if (!t_in_unit_interval<V>(t, t_step, i, B)) break;
-    angle_buffer<V, T> angle[B];
-    for (std::size_t j = 0; j < B; ++j)
-      angle[j].put(slerp_angle_lanes<T>(load_soa(a, i + j * L, V{}), load_soa(b, i + j * L, V{})));
-    for (std::size_t j = 0; j < B; ++j) {  // o may be a or b: each reads its own lanes first
-      const V tv = t_step ? load(t + i + j * L, V{}) : splat(*t, V{});
-      store_soa(o, i + j * L,
-                slerp_weights_lanes<T>(load_soa(a, i + j * L, V{}), load_soa(b, i + j * L, V{}),
-                                       angle[j].get(), tv));
-    }
-  }
-  return i;
 }
 
 /// Slerp (kernel K) of AoS pairs; t is one value (t_step = 0) or an array (t_step = 1).
 template <class V, class K, class T>
 ORIENT_DETAIL_AVX2 void slerp_aos_simd(const quat<T>* a, const quat<T>* b, const T* t,
                                        std::size_t t_step, quat<T>* out, std::size_t n) noexcept {
-  constexpr std::size_t L = V::n;
+  constexpr std::size_t L = V::n, B = slerp_block;
   std::size_t i = 0;
-  if constexpr (std::is_same_v<K, accurate_kernel>)
-    i = slerp_aos_blocks<V>(a, b, t, t_step, out, n);
-  // Two vectors per step: their two long dependency chains (sqrt, division, polynomials)
-  // interleave, which the core cannot do as well across loop iterations.
-  for (; i + 2 * L <= n; i += 2 * L) {
-    const V t0 = t_step ? load(t + i, V{}) : splat(*t, V{});
-    const V t1 = t_step ? load(t + i + L, V{}) : t0;
-    if (K::unit_t_only && !(all_unit_interval(t0) && all_unit_interval(t1))) break;
-    const v4<V> a0 = load_aos(a + i, V{}), b0 = load_aos(b + i, V{});
-    const v4<V> a1 = load_aos(a + i + L, V{}), b1 = load_aos(b + i + L, V{});
-    const v4<V> r0 = lane_kernel<K>::template lanes<T>(a0, b0, t0);
-    const v4<V> r1 = lane_kernel<K>::template lanes<T>(a1, b1, t1);
-    store_aos(out + i, r0), store_aos(out + i + L, r1);
-  }
-  for (; i + L <= n; i += L) {
-    const V tv = t_step ? load(t + i, V{}) : splat(*t, V{});
-    if (!K::unit_t_only || all_unit_interval(tv)) {
-      store_aos(out + i,
-                lane_kernel<K>::template lanes<T>(load_aos(a + i, V{}), load_aos(b + i, V{}), tv));
-    } else {
-      for (std::size_t k = i; k < i + L; ++k) out[k] = K::one(a[k], b[k], t[k * t_step]);
+  if constexpr (std::is_same_v<K, accurate_kernel>) {
+    for (; i + B * L <= n; i += B * L) {
+      if (!t_in_unit_interval<V>(t, t_step, i, B)) {
+        for (std::size_t j = 0; j < B; ++j)
+          slerp_aos_register<V, K>(a, b, t, t_step, out, i + j * L);
+        continue;
+      }
+      v4<V> ab[B], bb[B];
+      slerp_angle<V> angle[B];
+      for (std::size_t j = 0; j < B; ++j) {
+        ab[j] = load_aos(a + i + j * L, V{}), bb[j] = load_aos(b + i + j * L, V{});
+        angle[j] = slerp_angle_lanes<T>(ab[j], bb[j]);
+      }
+      for (std::size_t j = 0; j < B; ++j)
+        store_aos(out + i + j * L,
+                  slerp_weights_lanes<T>(ab[j], bb[j], angle[j], t_lanes<V>(t, t_step, i + j * L)));
     }
   }
+  for (; i + 2 * L <= n; i += 2 * L) {
+    if (K::unit_t_only && !t_in_unit_interval<V>(t, t_step, i, 2)) {
+      slerp_aos_register<V, K>(a, b, t, t_step, out, i);
+      slerp_aos_register<V, K>(a, b, t, t_step, out, i + L);
+      continue;
+    }
+    const v4<V> a0 = load_aos(a + i, V{}), b0 = load_aos(b + i, V{});
+    const v4<V> a1 = load_aos(a + i + L, V{}), b1 = load_aos(b + i + L, V{});
+    const v4<V> r0 = lane_kernel<K>::template lanes<T>(a0, b0, t_lanes<V>(t, t_step, i));
+    const v4<V> r1 = lane_kernel<K>::template lanes<T>(a1, b1, t_lanes<V>(t, t_step, i + L));
+    store_aos(out + i, r0), store_aos(out + i + L, r1);
+  }
+  for (; i + L <= n; i += L) slerp_aos_register<V, K>(a, b, t, t_step, out, i);
   if (i == n) return;
   quat<T> ab[L], bb[L], ob[L];
   T tb[L] = {};
@@ -1259,49 +1227,67 @@ ORIENT_DETAIL_AVX2 void slerp_aos_simd(const quat<T>* a, const quat<T>* b, const
   std::memcpy(static_cast<void*>(ab), a + i, m * sizeof(quat<T>));
   std::memcpy(static_cast<void*>(bb), b + i, m * sizeof(quat<T>));
   for (std::size_t k = 0; k < m; ++k) tb[k] = t[(i + k) * t_step];
-  const V tv = load(tb, V{});
-  if (!K::unit_t_only || all_unit_interval(tv)) {
-    store_aos(ob, lane_kernel<K>::template lanes<T>(load_aos(ab, V{}), load_aos(bb, V{}), tv));
-  } else {
-    for (std::size_t k = 0; k < m; ++k) ob[k] = K::one(ab[k], bb[k], tb[k]);
-  }
+  slerp_aos_register<V, K>(ab, bb, tb, 1, ob, 0);
   std::memcpy(static_cast<void*>(out + i), ob, m * sizeof(quat<T>));
 }
 
-/// Slerp (kernel K) of SoA pairs; t_step as above.
+/// Step 3 for SoA pairs: one register at i.
+template <class V, class K, class T>
+ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void slerp_soa_register(
+    const T* const a[4], const T* const b[4], const T* t, std::size_t t_step, T* const o[4],
+    std::size_t i) noexcept {
+  constexpr std::size_t L = V::n;
+  const V tv = t_lanes<V>(t, t_step, i);
+  if (!K::unit_t_only || all_unit_interval(tv)) {
+    store_soa(o, i,
+              lane_kernel<K>::template lanes<T>(load_soa(a, i, V{}), load_soa(b, i, V{}), tv));
+  } else {
+    for (std::size_t k = i; k < i + L; ++k) {
+      const quat<T> r =
+          K::one(quat<T>::from_xyzw(a[0][k], a[1][k], a[2][k], a[3][k]),
+                 quat<T>::from_xyzw(b[0][k], b[1][k], b[2][k], b[3][k]), t[k * t_step]);
+      o[0][k] = r.x, o[1][k] = r.y, o[2][k] = r.z, o[3][k] = r.w;
+    }
+  }
+}
+
+/// Slerp (kernel K) of SoA pairs; t_step as above. o may be a or b: each step reads its
+/// own lanes before it stores them.
 template <class V, class K, class T>
 ORIENT_DETAIL_AVX2 void slerp_soa_simd(const T* const a[4], const T* const b[4], const T* t,
                                        std::size_t t_step, T* const o[4], std::size_t n) noexcept {
-  constexpr std::size_t L = V::n;
+  constexpr std::size_t L = V::n, B = slerp_block;
   std::size_t i = 0;
-  if constexpr (std::is_same_v<K, accurate_kernel> && std::is_same_v<T, double>)
-    i = slerp_soa_blocks<V>(a, b, t, t_step, o, n);
-  // Two vectors per step, as for AoS. (Loading the next two before storing these, as the
-  // rotate loops do against 4K aliasing, measured slower here: registers spill.)
-  for (; i + 2 * L <= n; i += 2 * L) {
-    const V t0 = t_step ? load(t + i, V{}) : splat(*t, V{});
-    const V t1 = t_step ? load(t + i + L, V{}) : t0;
-    if (K::unit_t_only && !(all_unit_interval(t0) && all_unit_interval(t1))) break;
-    const v4<V> a0 = load_soa(a, i, V{}), b0 = load_soa(b, i, V{});
-    const v4<V> a1 = load_soa(a, i + L, V{}), b1 = load_soa(b, i + L, V{});
-    const v4<V> r0 = lane_kernel<K>::template lanes<T>(a0, b0, t0);
-    const v4<V> r1 = lane_kernel<K>::template lanes<T>(a1, b1, t1);
-    store_soa(o, i, r0), store_soa(o, i + L, r1);
-  }
-  for (; i + L <= n; i += L) {
-    const V tv = t_step ? load(t + i, V{}) : splat(*t, V{});
-    if (!K::unit_t_only || all_unit_interval(tv)) {
-      store_soa(o, i,
-                lane_kernel<K>::template lanes<T>(load_soa(a, i, V{}), load_soa(b, i, V{}), tv));
-    } else {
-      for (std::size_t k = i; k < i + L; ++k) {
-        const quat<T> r =
-            K::one(quat<T>::from_xyzw(a[0][k], a[1][k], a[2][k], a[3][k]),
-                   quat<T>::from_xyzw(b[0][k], b[1][k], b[2][k], b[3][k]), t[k * t_step]);
-        o[0][k] = r.x, o[1][k] = r.y, o[2][k] = r.z, o[3][k] = r.w;
+  if constexpr (std::is_same_v<K, accurate_kernel> && std::is_same_v<T, double>) {
+    for (; i + B * L <= n; i += B * L) {
+      if (!t_in_unit_interval<V>(t, t_step, i, B)) {
+        for (std::size_t j = 0; j < B; ++j) slerp_soa_register<V, K>(a, b, t, t_step, o, i + j * L);
+        continue;
       }
+      slerp_angle<V> angle[B];
+      for (std::size_t j = 0; j < B; ++j)
+        angle[j] = slerp_angle_lanes<T>(load_soa(a, i + j * L, V{}), load_soa(b, i + j * L, V{}));
+      for (std::size_t j = 0; j < B; ++j)
+        store_soa(o, i + j * L,
+                  slerp_weights_lanes<T>(load_soa(a, i + j * L, V{}), load_soa(b, i + j * L, V{}),
+                                         angle[j], t_lanes<V>(t, t_step, i + j * L)));
     }
   }
+  // (Loading the next two registers before storing these, as the rotate loops do against
+  // 4K aliasing, measured slower here: registers spill.)
+  for (; i + 2 * L <= n; i += 2 * L) {
+    if (K::unit_t_only && !t_in_unit_interval<V>(t, t_step, i, 2)) {
+      slerp_soa_register<V, K>(a, b, t, t_step, o, i);
+      slerp_soa_register<V, K>(a, b, t, t_step, o, i + L);
+      continue;
+    }
+    const v4<V> a0 = load_soa(a, i, V{}), b0 = load_soa(b, i, V{});
+    const v4<V> a1 = load_soa(a, i + L, V{}), b1 = load_soa(b, i + L, V{});
+    const v4<V> r0 = lane_kernel<K>::template lanes<T>(a0, b0, t_lanes<V>(t, t_step, i));
+    const v4<V> r1 = lane_kernel<K>::template lanes<T>(a1, b1, t_lanes<V>(t, t_step, i + L));
+    store_soa(o, i, r0), store_soa(o, i + L, r1);
+  }
+  for (; i + L <= n; i += L) slerp_soa_register<V, K>(a, b, t, t_step, o, i);
   if (i == n) return;
   quat<T> ab[L], bb[L], ob[L];
   T tb[L] = {};
@@ -1311,7 +1297,7 @@ ORIENT_DETAIL_AVX2 void slerp_soa_simd(const T* const a[4], const T* const b[4],
     bb[k] = quat<T>::from_xyzw(b[0][i + k], b[1][i + k], b[2][i + k], b[3][i + k]);
     tb[k] = t[(i + k) * t_step];
   }
-  slerp_aos_simd<V, K>(ab, bb, tb, 1, ob, L);
+  slerp_aos_register<V, K>(ab, bb, tb, 1, ob, 0);
   for (std::size_t k = 0; k < m; ++k) {
     o[0][i + k] = ob[k].x, o[1][i + k] = ob[k].y, o[2][i + k] = ob[k].z, o[3][i + k] = ob[k].w;
   }
