@@ -38,7 +38,7 @@ struct tol;
 // many-by-one lanes turn by to_mat3(q), the same linear map); componentwise, relative to |v|.
 // slerp: batch vs orient::slerp, and batch vs a long-double reference, as the angle of
 // the rotation between the results (radians). Measured worst cases over these inputs and
-// over 10⁶ pairs in bench/accuracy.cpp (AVX2 and AVX-512 paths): float 3.6e-7, double
+// over 10⁶ pairs in bench/accuracy.cpp (AVX2 and AVX-512 paths): float 3.5e-7, double
 // 6.0e-16.
 // slerp_fast: batch vs the long-double reference (slerp_fast's bound: float 3.7e-7 rad,
 // double 1.7e-10, its polynomials; measured for the lanes over 10⁶ pairs: 3.3e-7 and

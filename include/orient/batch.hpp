@@ -1691,8 +1691,8 @@ void slerp_aos(const quat<T>* a, const quat<T>* b, const T* t, std::size_t t_ste
 
 /// out[i] = slerp(a[i], b[i], t) for i < n (shortest arc, unit inputs).
 /// Worst rotation-angle error against a long-double reference (bench/accuracy.cpp, 10⁶
-/// pairs: random, nearly equal, nearly opposite; t in [0, 1]): AVX2 and AVX-512 lanes float 3.6e-7
-/// rad, double 6.0e-16 rad (GLM's slerp on the same pairs: 3.8e-7 and 6.5e-16); the scalar path is
+/// pairs: random, nearly equal, nearly opposite; t in [0, 1]): AVX2 and AVX-512 lanes float 3.5e-7
+/// rad, double 6.0e-16 rad (GLM's slerp on the same pairs: 3.3e-7 and 6.5e-16); the scalar path is
 /// orient::slerp (float 2.0e-7, double 5.6e-16). Lanes with t outside [0, 1] use orient::slerp too.
 template <class T>
 void slerp(const quat<T>* a, const quat<T>* b, detail::non_deduced_t<T> t, quat<T>* out,
