@@ -1157,7 +1157,7 @@ ORIENT_DETAIL_AVX2 inline bool t_in_unit_interval(const T* t, std::size_t t_step
 //    double, more than the out-of-order window overlaps across loop steps, while its
 //    arithmetic needs about a third of that; two shorter loops overlap better
 //    (docs/performance.md has the figures). AoS keeps the transposed a and b for the
-//    second pass. float SoA measured slower so and skips this loop;
+//    second pass. float SoA measured slower that way and skips this loop;
 // 2. two registers per step, whose chains interleave;
 // 3. one register per step;
 // 4. the last pairs, through one register on a padded copy.
