@@ -26,9 +26,10 @@
 ///
 /// Conventions are those of quat.hpp and interpolate.hpp: rotate assumes unit quaternions
 /// (as q * v, a non-unit q does not give a turn); slerp negates b when dot(a, b) < 0 (strictly),
-/// t = 0 gives a and t = 1 gives ±b bit for bit, t outside [0, 1] extrapolates along the
-/// same great circle. When dot(a, b) is exactly 0 both arcs are shortest; a build with FMA
-/// contraction (-march with FMA) may round the scalar path's dot to either sign there.
+/// t = 0 gives a and t = 1 gives ±b bit for bit (a −0 component can come out +0, as in
+/// slerp), t outside [0, 1] extrapolates along the same great circle. When dot(a, b) is
+/// exactly 0 both arcs are shortest; a build with FMA contraction (-march with FMA) may
+/// round the scalar path's dot to either sign there.
 /// NaN in, NaN out.
 
 #include <cmath>

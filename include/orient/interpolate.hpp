@@ -219,8 +219,9 @@ quat<T> great_circle(const quat<T>& a, const quat<T>& b, T t) noexcept {
 /// (q1' = q0), and dot = ±1 ± 1 ulp is harmless. There is no separate nearly-parallel
 /// branch, so no branch can drop the sign correction (the bug of glm #65 and filament
 /// #3478): the weights tend smoothly to (1 − t, t). t = 0 returns q0 and t = 1 returns q1'
-/// (q1 or −q1) exactly, bit for bit. t outside [0, 1] extrapolates along the same great
-/// circle. NaN in, NaN out. Worst error over 1e6 pairs (docs/interpolation.md): float
+/// (q1 or −q1) exactly, bit for bit, except that a −0 component can come out +0 (w0·q0 +
+/// 0·q1 adds a +0). t outside [0, 1] extrapolates along the same great circle. NaN in,
+/// NaN out. Worst error over 1e6 pairs (docs/interpolation.md): float
 /// 1.3e-7 rad (the final rounding; GLM's slerp 2.8e-7), double 7.0e-16 rad (at parity with
 /// GLM's 6.1e-16, within an ulp of the double rounding floor).
 template <class T>
