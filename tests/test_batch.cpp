@@ -544,10 +544,7 @@ TYPED_TEST(Batch, SlerpGivesAPairTheSameBitsAtEveryPosition) {
   std::vector<quat<T>> a(n), b(n);
   std::vector<T> t(n);
   for (std::size_t i = 0; i < n; ++i) a[i] = P.a[i % k], b[i] = P.b[i % k], t[i] = P.t[i % k];
-  const auto same = [](const quat<T>& p, const quat<T>& q) {
-    return orient_test::same_value(p.x, q.x) && orient_test::same_value(p.y, q.y) &&
-           orient_test::same_value(p.z, q.z) && orient_test::same_value(p.w, q.w);
-  };
+  using orient_test::same_value;
   for (batch_path path : paths) {
     std::vector<quat<T>> out(n), out1(n), fast(n);
     orient::slerp(a.data(), b.data(), t.data(), out.data(), n, path);
@@ -556,10 +553,10 @@ TYPED_TEST(Batch, SlerpGivesAPairTheSameBitsAtEveryPosition) {
     orient::quat_soa<T> sa(a.data(), n), sb(b.data(), n), so(n);
     orient::slerp(sa, sb, t, so, path);
     for (std::size_t i = k; i < n; ++i) {
-      ASSERT_TRUE(same(out[i], out[i % k])) << batch_path_name(path) << " i=" << i;
-      ASSERT_TRUE(same(out1[i], out1[i % k])) << batch_path_name(path) << " i=" << i;
-      ASSERT_TRUE(same(fast[i], fast[i % k])) << batch_path_name(path) << " i=" << i;
-      ASSERT_TRUE(same(so.get(i), so.get(i % k))) << batch_path_name(path) << " i=" << i;
+      ASSERT_TRUE(same_value(out[i], out[i % k])) << batch_path_name(path) << " i=" << i;
+      ASSERT_TRUE(same_value(out1[i], out1[i % k])) << batch_path_name(path) << " i=" << i;
+      ASSERT_TRUE(same_value(fast[i], fast[i % k])) << batch_path_name(path) << " i=" << i;
+      ASSERT_TRUE(same_value(so.get(i), so.get(i % k))) << batch_path_name(path) << " i=" << i;
     }
   }
 }
