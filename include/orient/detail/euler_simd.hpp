@@ -14,6 +14,7 @@
 
 #include "../quat.hpp"
 #include "attributes.hpp"
+#include "lanes.hpp"
 #include "trig.hpp"
 
 #if defined(__AVX2__) && defined(__FMA__) && (defined(__GNUC__) || defined(__clang__))
@@ -22,78 +23,17 @@
 
 namespace orient::detail {
 
-/// c[0] u^(n−1) + ... + c[n−1] on four double lanes (eval_poly with multiply-adds; float
-/// coefficients are exact in double).
-/// With m < n, the first m coefficients only.
-template <std::size_t m = 0, class C, std::size_t n>
-ORIENT_DETAIL_ALWAYS_INLINE __m256d eval_poly_lanes(const C (&c)[n], __m256d u) noexcept {
-  constexpr std::size_t used = m == 0 ? n : m;
-  static_assert(used <= n);
-  __m256d r = _mm256_set1_pd(static_cast<double>(c[0]));
-  for (std::size_t i = 1; i < used; ++i)
-    r = _mm256_fmadd_pd(r, u, _mm256_set1_pd(static_cast<double>(c[i])));
-  return r;
-}
-
 /// Sines and cosines on four lanes.
 struct euler_lanes {
   __m256d s, c;
 };
 
-/// sin and cos of the half angles x (every lane within ±reduce_limit of double):
-/// sincos_reduced of double on four lanes, with the polynomials of T (float's are short
-/// and far more accurate than a float result needs).
+/// sin and cos of the half angles x (every lane within ±reduce_limit of double), with the
+/// polynomials of T: lanes.hpp's sincos_half, which batch.hpp's Euler loops use too.
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE euler_lanes sincos_lanes(__m256d x) noexcept {
-  using P = trig_poly<double>;
-  const __m256d magic = _mm256_set1_pd(P::round_magic);
-  const __m256d shifted =
-      _mm256_fmadd_pd(x, _mm256_set1_pd(0.636619772367581343075535053490057448), magic);
-  const __m256d k = _mm256_sub_pd(shifted, magic);
-  __m256d r = _mm256_fnmadd_pd(k, _mm256_set1_pd(P::pio2_1), x);  // exact
-  r = _mm256_fnmadd_pd(k, _mm256_set1_pd(P::pio2_2), r);          // exact
-  r = _mm256_fnmadd_pd(k, _mm256_set1_pd(P::pio2_3), r);          // in [−π/4, π/4] + tiny
-  const __m256d u = _mm256_mul_pd(r, r);
-  // sin r = r + r u Q(u), the last coefficient being 1 in double: one rounding at the end
-  // (r · (1 + u Q(u)) rounds twice, up to 1 ε instead of 0.5).
-  constexpr std::size_t ns = std::size(trig_poly<T>::sin_c);
-  static_assert(static_cast<double>(trig_poly<T>::sin_c[ns - 1]) == 1.0);
-  // r's sign bit put back: −0 + (+0) would give sin(−0) = +0 (sincos_quadrant does the same).
-  const __m256d sr = _mm256_or_pd(
-      _mm256_fmadd_pd(_mm256_mul_pd(r, u), eval_poly_lanes<ns - 1>(trig_poly<T>::sin_c, u), r),
-      _mm256_and_pd(r, _mm256_set1_pd(-0.0)));
-  __m256d cr;
-  if constexpr (std::is_same_v<T, double>) {
-    // cos r = (1 − u/2) + u e + u² R(u) (the coefficient of u is −1/2 + e, e =
-    // cos_u_excess), with 1 − r²/2 carried exactly: its rounding error and that of r² go
-    // into the small terms, so the last add is the one rounding that counts, and e is
-    // kept unrounded (Horner's 1 + u (c + ...), with c = −1/2 − 1.1e-16 as stored,
-    // reaches 1.13 ulp on [0.7, 1]; this, 0.6).
-    constexpr std::size_t nc = std::size(trig_poly<double>::cos_c);
-    static_assert(trig_poly<double>::cos_c[nc - 1] == 1.0);
-    const __m256d one = _mm256_set1_pd(1.0), half = _mm256_set1_pd(0.5);
-    const __m256d u_low = _mm256_fmsub_pd(r, r, u);  // r² = u + u_low exactly
-    const __m256d hu = _mm256_mul_pd(half, u);
-    const __m256d w = _mm256_sub_pd(one, hu);
-    const __m256d w_error = _mm256_sub_pd(_mm256_sub_pd(one, w), hu);  // exact
-    const __m256d low = _mm256_fmadd_pd(_mm256_set1_pd(trig_poly<double>::cos_u_excess), u,
-                                        _mm256_fnmadd_pd(half, u_low, w_error));
-    const __m256d small = _mm256_fmadd_pd(
-        _mm256_mul_pd(u, u), eval_poly_lanes<nc - 2>(trig_poly<double>::cos_c, u), low);
-    cr = _mm256_add_pd(w, small);
-  } else {
-    cr = eval_poly_lanes(trig_poly<T>::cos_c, u);
-  }
-  // The quadrant k mod 4 is in the low bits of `shifted`: bit 0 swaps sin and cos (blendv
-  // reads the sign bit), bit 1 negates sin, bit 1 of k + 1 negates cos.
-  const __m256i q = _mm256_castpd_si256(shifted);
-  const __m256d odd = _mm256_castsi256_pd(_mm256_slli_epi64(q, 63));
-  const __m256d sign = _mm256_set1_pd(-0.0);
-  const __m256d s_neg = _mm256_and_pd(_mm256_castsi256_pd(_mm256_slli_epi64(q, 62)), sign);
-  const __m256d c_neg = _mm256_and_pd(
-      _mm256_castsi256_pd(_mm256_slli_epi64(_mm256_add_epi64(q, _mm256_set1_epi64x(1)), 62)), sign);
-  return {_mm256_xor_pd(_mm256_blendv_pd(sr, cr, odd), s_neg),
-          _mm256_xor_pd(_mm256_blendv_pd(cr, sr, odd), c_neg)};
+  const batch::sc_lanes<batch::f64x4> h = batch::sincos_half<T>(batch::f64x4{x});
+  return {h.s.v, h.c.v};
 }
 
 /// _mm256_permute4x64_pd's immediate that puts source lane l[i] into lane i.
