@@ -143,6 +143,24 @@ TYPED_TEST(QuatTest, RotateEqualsSandwichProduct) {
   }
 }
 
+// The documented result for a non-unit q = s q̂: v + s²(q̂ * v − v), not s² (q̂ * v) and
+// not a turn (README, quat.hpp). A scaled identity leaves v as it is.
+TYPED_TEST(QuatTest, RotateByNonUnitQuaternionIsTheDocumentedForm) {
+  using T = TypeParam;
+  orient_test::rng<T> r(15);
+  for (int n = 0; n < kSamples; ++n) {
+    const quat<T> u = r.unit_quat();
+    const vec3<T> v = r.vec3(T(1));
+    for (const T s : {T(0.25), T(0.5), T(2), T(3)}) {
+      const vec3<T> expected = v + (s * s) * (u * v - v);
+      // |q̂ * v − v| ≤ 2|v|: rounding of about 20 ε·s²·|v|
+      ASSERT_TRUE(near((s * u) * v, expected, ulps(T(20) * s * s)));
+    }
+  }
+  const vec3<T> v{T(1), T(-2), T(3)};
+  EXPECT_EQ((T(2) * quat<T>::identity()) * v, v);
+}
+
 TYPED_TEST(QuatTest, RotatingByQThenPEqualsRotatingByPQ) {
   using T = TypeParam;
   orient_test::rng<T> r(6);
