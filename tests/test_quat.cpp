@@ -513,6 +513,13 @@ TYPED_TEST(QuatTest, NanInNanOut) {
   EXPECT_TRUE(any_nan(exp(bad)));
   EXPECT_TRUE(any_nan(pow(bad, T(0.5))));
   EXPECT_TRUE(std::isnan(angle(bad)));
+  // where the vector part is zero or not normalizable, NaN or infinity elsewhere still shows
+  for (const quat<T>& q : {bad, inf, quat<T>::from_xyzw(nan_v<T>(), 0, 0, 1),
+                           quat<T>::from_xyzw(0, std::numeric_limits<T>::infinity(), 0, 1)}) {
+    const vec3<T> a = axis(q), r = to_rotation_vector(q);
+    EXPECT_TRUE(std::isnan(a.x) || std::isnan(a.y) || std::isnan(a.z));
+    EXPECT_TRUE(std::isnan(r.x) || std::isnan(r.y) || std::isnan(r.z));
+  }
   EXPECT_TRUE(any_nan(angle_axis(T(1), vec3<T>{nan_v<T>(), 0, 0})));
   EXPECT_TRUE(any_nan(angle_axis(nan_v<T>(), vec3<T>{1, 0, 0})));
   EXPECT_TRUE(any_nan(from_to(vec3<T>{nan_v<T>(), 0, 0}, v)));

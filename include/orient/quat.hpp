@@ -311,10 +311,13 @@ T angle(const quat<T>& q) noexcept {
 }
 
 /// The rotation axis v/|v|. With no turn (v = 0) every axis is right: returns +z (as GLM).
+/// NaN or infinity in any component gives NaN.
 template <class T>
 vec3<T> axis(const quat<T>& q) noexcept {
   if (auto n = try_normalize(q.vec())) return *n;
-  return {T(0), T(0), T(1)};
+  const T sum = q.x + q.y + q.z + q.w;  // here v is 0, ±∞ or NaN
+  const T bad = sum - sum;              // +0, or NaN for NaN or infinity
+  return {bad, bad, T(1) + bad};
 }
 
 /// The smallest turn from p to q, in [0, π] (q and −q are the same rotation); p and q need
@@ -337,7 +340,7 @@ vec3<T> to_rotation_vector(const quat<T>& q) noexcept {
   const quat<T> p = q.w < T(0) ? -q : q;
   const vec3<T> v = p.vec();
   const T s = length(v);
-  if (s == T(0)) return v * T(2);  // keeps the sign of zero; NaN stays NaN
+  if (s == T(0)) return v * (T(2) + p.w * T(0));  // keeps the sign of zero; NaN, ∞ w give NaN
   return v * (T(2) * std::atan2(s, p.w) / s);
 }
 
