@@ -162,6 +162,44 @@ TYPED_TEST(Euler, RoundTripAllConventionsRandom) {
   report<T>("quat -> euler -> quat, random rotations, 24 conventions", worst);
 }
 
+// q and −q on quaternions with zero components (the axes, half turns, quarter turns): as
+// documented, the same angles except where a sum of components is exactly zero: then an
+// angle can come out an ulp away (atan2(y, ±0)) or as π against −π. Equal modulo 2π to
+// within 2 ulps of π, and the same rotation.
+TYPED_TEST(Euler, NegatedQuaternionGivesTheSameAnglesModuloTwoPi) {
+  using T = TypeParam;
+  const T h = T(0.5), r = std::sqrt(T(0.5));
+  std::vector<quat<T>> qs;
+  for (int i = 0; i < 4; ++i) {
+    T c[4] = {0, 0, 0, 0};
+    c[i] = 1;
+    qs.push_back(quat<T>::from_xyzw(c[0], c[1], c[2], c[3]));
+    for (int j = i + 1; j < 4; ++j)
+      for (const T sj : {r, -r}) {
+        T d[4] = {0, 0, 0, 0};
+        d[i] = r, d[j] = sj;
+        qs.push_back(quat<T>::from_xyzw(d[0], d[1], d[2], d[3]));
+      }
+  }
+  for (int m = 0; m < 16; ++m)
+    qs.push_back(
+        quat<T>::from_xyzw((m & 1) ? -h : h, (m & 2) ? -h : h, (m & 4) ? -h : h, (m & 8) ? -h : h));
+  const long double tol = 2 * pi_v<long double> * std::numeric_limits<T>::epsilon();
+  const auto same = [tol](T a, T b) {
+    const long double d = std::fabs(static_cast<long double>(a) - b);
+    return d <= tol || std::fabs(d - 2 * pi_v<long double>) <= tol;
+  };
+  for (const quat<T>& q : qs)
+    for (axes a : all_axes)
+      for (frame f : both_frames) {
+        const euler<T> e = to_euler(q, a, f), n = to_euler(-q, a, f);
+        ASSERT_TRUE(same(e.first, n.first) && same(e.second, n.second) && same(e.third, n.third))
+            << convention_name(a, f) << ": " << e.first << " " << e.second << " " << e.third
+            << " | " << n.first << " " << n.second << " " << n.third;
+        ASSERT_TRUE(same_rotation(to_quat(n, a, f), q, round_trip_tol<T>()));
+      }
+}
+
 TYPED_TEST(Euler, RoundTripNearAndAtGimbalLock) {
   using T = TypeParam;
   orient_test::rng<T> r(15);

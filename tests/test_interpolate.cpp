@@ -33,7 +33,8 @@ struct tol {
   /// |‖result‖ − 1| for slerp and nlerp.
   static constexpr long double unit = 16 * std::numeric_limits<T>::epsilon();
   /// slerp_fast: measured 3.5e-7 (float, 1,000,002 pairs; mostly float rounding) and
-  /// 1.7e-10 (double, 300,000 pairs: the polynomials' own error). Issue 5 asks < 1e-6 (float).
+  /// 1.7e-10 (double, 300,000 pairs: the polynomials' own error). The target is < 1e-6 (float;
+  /// docs/performance.md).
   static constexpr long double fast = sizeof(T) == sizeof(float) ? 5e-7L : 2.5e-10L;
   /// Two routes to the same rotation through log/exp/pow or sin/cos of T: a few ulps of π.
   static constexpr long double route = 64 * std::numeric_limits<T>::epsilon();

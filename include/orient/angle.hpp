@@ -82,7 +82,8 @@ T lerp_angle_deg(T a0, T a1, T t) noexcept {
 /// One step of at most max_step radians from a towards target, the short way round
 /// (08-22: "rotate a little bit each frame"). Returns target itself (bit for bit) once it
 /// is within max_step, so a loop reaches it exactly and stays; otherwise
-/// a ± max_step, not wrapped. max_step ≤ 0 returns a. A half turn goes the negative way
+/// a ± max_step, not wrapped. max_step ≤ 0 returns a (max_step = 0 returns target when
+/// the delta is 0: it is within reach). A half turn goes the negative way
 /// (delta_angle's range is [−π, π)). NaN in any argument gives NaN.
 template <class T, enable_if_floating_t<T> = 0>
 T move_towards_angle(T a, T target, T max_step) noexcept {

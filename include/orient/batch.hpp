@@ -1483,7 +1483,7 @@ void slerp(const quat<T>* a, const quat<T>* b, const T* t, quat<T>* out, std::si
 /// [0, 1]), AVX2 and AVX-512 lanes: float 3.5e-7 rad, double 1.7e-10 rad (slerp_fast's
 /// polynomials); against orient::slerp_fast itself: float 3.9e-7, double 6.9e-16. Unit
 /// inputs, t in [0, 1] (outside it the error grows fast, as for slerp_fast). t = 0 and
-/// t = 1 give a and ±b to within an ulp; a == ±b gives a. NaN in, NaN out.
+/// t = 1 give a and ±b to within 2 ε per component; a == ±b gives a. NaN in, NaN out.
 template <class T>
 void slerp_fast(const quat<T>* a, const quat<T>* b, detail::non_deduced_t<T> t, quat<T>* out,
                 std::size_t n, batch_path path = batch_path::automatic) noexcept {

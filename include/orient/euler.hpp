@@ -415,8 +415,9 @@ mat3<T> to_mat3(const euler<T>& e, axes ax, frame f) noexcept {
 /// ranges, with the gimbal-lock rule (third = 0 within tolerance<T>::gimbal of lock). The
 /// angles rebuild q to a few ε at every distance from lock; at lock the rotation is
 /// reproduced to within the distance from lock (at most tolerance<T>::gimbal). q and −q give
-/// the same angles. Method: Bernardes and Viollet 2022 (atan2 forms only, no asin).
-/// NaN in, NaN out.
+/// the same angles, bit for bit except where a sum of components is exactly zero: there an
+/// angle can differ by an ulp, or be π for one and −π for the other (the same rotation). Method:
+/// Bernardes and Viollet 2022 (atan2 forms only, no asin). NaN in, NaN out.
 template <class T>
 euler<T> to_euler(const quat<T>& q, axes ax, frame f) noexcept {
   return detail::euler_from_quat(q, ax, f).angles;

@@ -216,7 +216,8 @@ quat<T> great_circle(const quat<T>& a, const quat<T>& b, T t) noexcept {
 ///
 /// Precondition: q0, q1 unit (ORIENT_ASSERT within 1e-3 of the squared norm); the result is
 /// then unit to a few ulps and never NaN: q0 == q1 and q0 == −q1 both give q0 for every t
-/// (q1' = q0), and dot = ±1 ± 1 ulp is harmless. There is no separate nearly-parallel
+/// (q1' = q0), to rounding (within 2 ε per component for t in [0, 1], about 25 ε at
+/// t = −2 or 3.5), and dot = ±1 ± 1 ulp is harmless. There is no separate nearly-parallel
 /// branch, so no branch can drop the sign correction (the bug of glm #65 and filament
 /// #3478): the weights tend smoothly to (1 − t, t). t = 0 returns q0 and t = 1 returns q1'
 /// (q1 or −q1) exactly, bit for bit, except that a −0 component can come out +0 (w0·q0 +
@@ -379,7 +380,7 @@ inline constexpr slerp_fast_table<T> slerp_fast_coeffs{};
 /// detail::slerp_fast_table). Unit inputs, t ∈ [0, 1]; the result is then unit to a few
 /// ulps. Measured worst error over 1,000,002 pairs (random, nearly equal, nearly opposite;
 /// docs/interpolation.md): float 3.7e-7 rad, double 1.7e-10 rad (the polynomials' error).
-/// t = 0 and t = 1 give q0 and ±q1 to within an ulp. q0 == ±q1 give q0. t outside [0, 1]
+/// t = 0 and t = 1 give q0 and ±q1 to within 2 ε per component. q0 == ±q1 give q0. t outside [0, 1]
 /// still lands on the great circle through q0 and q1, but the error grows fast (use
 /// slerp). NaN in, NaN out.
 template <class T>
