@@ -12,6 +12,7 @@
 
 #include "config.hpp"
 #include "detail/attributes.hpp"
+#include "detail/sqrt.hpp"
 #include "scalar.hpp"
 
 namespace orient {
@@ -257,25 +258,11 @@ bool is_normal_length_sq(T n2) noexcept {
 }
 
 /// √x for x a positive normal number (is_normal_length_sq): the square-root instruction
-/// itself. std::sqrt must also set errno for x < 0, so compilers put a compare and a call
-/// beside it, which this caller has already ruled out. Other targets: std::sqrt.
+/// itself (detail/sqrt.hpp), without std::sqrt's compare and call for errno, which this
+/// caller has already ruled out.
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE T sqrt_positive(T x) noexcept {
-#if (defined(__GNUC__) || defined(__clang__)) && defined(__SSE2__)
-  if constexpr (std::is_same_v<T, float>) {
-    typedef float f4 __attribute__((vector_size(16)));
-    const f4 v = {x, 0.0f, 0.0f, 0.0f};
-    return __builtin_ia32_sqrtss(v)[0];
-  } else if constexpr (std::is_same_v<T, double>) {
-    typedef double d2 __attribute__((vector_size(16)));
-    const d2 v = {x, 0.0};
-    return __builtin_ia32_sqrtsd(v)[0];
-  } else {
-    return std::sqrt(x);
-  }
-#else
-  return std::sqrt(x);
-#endif
+  return sqrt_instruction(x);
 }
 
 /// The slow path of try_unit, kept out of line so that loops over the fast path stay as

@@ -30,6 +30,7 @@
 #include <type_traits>
 
 #include "attributes.hpp"
+#include "sqrt.hpp"
 
 // g++ targeting AVX-512: where a loop of the call-free kernels below vectorizes.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__)
@@ -179,7 +180,10 @@ ORIENT_DETAIL_ALWAYS_INLINE T sqrt_call_free(T x) noexcept {
 /// is g++ targeting AVX-512 (ORIENT_DETAIL_CALL_FREE); g++ 12 -O3 -march=x86-64-v3
 /// still finds "control flow" in such a loop, and in scalar code the iteration is slower
 /// than the sqrt instruction (to_rpy at g++ -O2: 1.1 -> 1.6 of GLM's time in double).
-/// Elsewhere, with -fno-math-errno, and for long double: std::sqrt.
+/// clang++: the instruction (sqrt.hpp), which its loops vectorize where std::sqrt's errno
+/// call stops them (a loop of double to_rpy, -O3 -march=native: 52 -> 5.6 ns per element;
+/// -O2: 53 -> 36). Elsewhere (g++ gains nothing from the instruction alone), with
+/// -fno-math-errno, and for long double: std::sqrt.
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE T sqrt_nonneg(T x) noexcept {
 #if defined(__NO_MATH_ERRNO__)
@@ -190,7 +194,11 @@ ORIENT_DETAIL_ALWAYS_INLINE T sqrt_nonneg(T x) noexcept {
   if constexpr (has_trig_poly<T> && call_free) {
     return sqrt_call_free(x);
   } else {
+#if defined(__clang__)
+    return sqrt_instruction(x);
+#else
     return std::sqrt(x);
+#endif
   }
 }
 
