@@ -117,8 +117,11 @@ inline void add(const std::string& op, const char* type, const char* impl, body 
 }
 
 /// Runs `loop` (which fills `out`) once per benchmark iteration, so nothing is hoisted
-/// or deleted: the output escapes and memory is clobbered after every pass. Never inlined,
-/// so that bench/callgrind.py can count the instructions of exactly this timed region
+/// or deleted: the output escapes and memory is clobbered after every pass. The loops
+/// read their arrays and count from locals, as a user's loop over arrays does: through
+/// the lambda's references clang++ cannot prove that the stores leave them alone and keeps
+/// such loops scalar (double to_rpy, clang++ -O3 -march=native: 52 -> 6 ns per element). Never
+/// inlined, so that bench/callgrind.py can count the instructions of exactly this timed region
 /// (valgrind --toggle-collect='*orient_bench::run<*').
 template <class Out, class Loop>
 __attribute__((noinline)) void run(benchmark::State& state, std::vector<Out>& out, Loop&& loop) {

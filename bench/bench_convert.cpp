@@ -51,21 +51,30 @@ void register_convert() {
     const inputs<T>& d = data<T>(n);
     std::vector<orient::mat3<T>> out(n);
     run(s, out, [&] {
-      for (std::size_t i = 0; i < n; ++i) out[i] = orient::to_mat3(d.q0[i]);
+      const std::size_t count = n;
+      auto* const o = out.data();
+      const auto* const d_q0 = d.q0.data();
+      for (std::size_t i = 0; i < count; ++i) o[i] = orient::to_mat3(d_q0[i]);
     });
   });
   add("to_mat3", ty, "glm", [](benchmark::State& s, std::size_t n) {
     const inputs<T>& d = data<T>(n);
     std::vector<glm::mat<3, 3, T>> out(n);
     run(s, out, [&] {
-      for (std::size_t i = 0; i < n; ++i) out[i] = glm::mat3_cast(d.g0[i]);
+      const std::size_t count = n;
+      auto* const o = out.data();
+      const auto* const d_g0 = d.g0.data();
+      for (std::size_t i = 0; i < count; ++i) o[i] = glm::mat3_cast(d_g0[i]);
     });
   });
   add("to_quat_mat3", ty, "orient", [](benchmark::State& s, std::size_t n) {
     const matrices<T>& m = mats<T>(n);
     std::vector<q_t> out(n);
     run(s, out, [&] {
-      for (std::size_t i = 0; i < n; ++i) out[i] = orient::to_quat(m.m[i]);
+      const std::size_t count = n;
+      auto* const o = out.data();
+      const auto* const m_m = m.m.data();
+      for (std::size_t i = 0; i < count; ++i) o[i] = orient::to_quat(m_m[i]);
     });
   });
   add("to_quat_mat3.batch_aos", ty, "orient", [](benchmark::State& s, std::size_t n) {
@@ -82,14 +91,20 @@ void register_convert() {
     const matrices<T>& m = mats<T>(n);
     std::vector<gq_t> out(n);
     run(s, out, [&] {
-      for (std::size_t i = 0; i < n; ++i) out[i] = glm::quat_cast(m.g[i]);
+      const std::size_t count = n;
+      auto* const o = out.data();
+      const auto* const m_g = m.g.data();
+      for (std::size_t i = 0; i < count; ++i) o[i] = glm::quat_cast(m_g[i]);
     });
   });
   add("to_quat_rpy", ty, "orient", [](benchmark::State& s, std::size_t n) {
     const matrices<T>& m = mats<T>(n);
     std::vector<q_t> out(n);
     run(s, out, [&] {
-      for (std::size_t i = 0; i < n; ++i) out[i] = orient::to_quat(m.e[i], orient::frame::world);
+      const std::size_t count = n;
+      auto* const o = out.data();
+      const auto* const m_e = m.e.data();
+      for (std::size_t i = 0; i < count; ++i) o[i] = orient::to_quat(m_e[i], orient::frame::world);
     });
   });
   // The batch conversion (orient/batch.hpp) on the same angles: automatic path, and the
@@ -110,21 +125,30 @@ void register_convert() {
     const matrices<T>& m = mats<T>(n);
     std::vector<gq_t> out(n);
     run(s, out, [&] {
-      for (std::size_t i = 0; i < n; ++i) out[i] = gq_t(m.ge[i]);
+      const std::size_t count = n;
+      auto* const o = out.data();
+      const auto* const m_ge = m.ge.data();
+      for (std::size_t i = 0; i < count; ++i) o[i] = gq_t(m_ge[i]);
     });
   });
   add("to_rpy", ty, "orient", [](benchmark::State& s, std::size_t n) {
     const inputs<T>& d = data<T>(n);
     std::vector<orient::rpy<T>> out(n);
     run(s, out, [&] {
-      for (std::size_t i = 0; i < n; ++i) out[i] = orient::to_rpy(d.q0[i], orient::frame::world);
+      const std::size_t count = n;
+      auto* const o = out.data();
+      const auto* const d_q0 = d.q0.data();
+      for (std::size_t i = 0; i < count; ++i) o[i] = orient::to_rpy(d_q0[i], orient::frame::world);
     });
   });
   add("to_rpy", ty, "glm", [](benchmark::State& s, std::size_t n) {
     const inputs<T>& d = data<T>(n);
     std::vector<glm::vec<3, T>> out(n);
     run(s, out, [&] {
-      for (std::size_t i = 0; i < n; ++i) out[i] = glm::eulerAngles(d.g0[i]);
+      const std::size_t count = n;
+      auto* const o = out.data();
+      const auto* const d_g0 = d.g0.data();
+      for (std::size_t i = 0; i < count; ++i) o[i] = glm::eulerAngles(d_g0[i]);
     });
   });
 }

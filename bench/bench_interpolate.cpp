@@ -35,16 +35,26 @@ void register_interpolate() {
     const inputs<T>& d = data<T>(n);
     std::vector<gq_t> out(n);
     run(s, out, [&] {
-      for (std::size_t i = 0; i < n; ++i) out[i] = glm::slerp(d.g0[i], d.g1[i], d.t[i]);
+      const std::size_t count = n;
+      auto* const o = out.data();
+      const auto* const d_g0 = d.g0.data();
+      const auto* const d_g1 = d.g1.data();
+      const auto* const d_t = d.t.data();
+      for (std::size_t i = 0; i < count; ++i) o[i] = glm::slerp(d_g0[i], d_g1[i], d_t[i]);
     });
   });
   add("nlerp", ty, "glm", [](benchmark::State& s, std::size_t n) {
     const inputs<T>& d = data<T>(n);
     std::vector<gq_t> out(n);
     run(s, out, [&] {
-      for (std::size_t i = 0; i < n; ++i) {
-        const gq_t b = glm::dot(d.g0[i], d.g1[i]) < T(0) ? -d.g1[i] : d.g1[i];
-        out[i] = glm::normalize(glm::lerp(d.g0[i], b, d.t[i]));
+      const std::size_t count = n;
+      auto* const o = out.data();
+      const auto* const d_g0 = d.g0.data();
+      const auto* const d_g1 = d.g1.data();
+      const auto* const d_t = d.t.data();
+      for (std::size_t i = 0; i < count; ++i) {
+        const gq_t b = glm::dot(d_g0[i], d_g1[i]) < T(0) ? -d_g1[i] : d_g1[i];
+        o[i] = glm::normalize(glm::lerp(d_g0[i], b, d_t[i]));
       }
     });
   });
@@ -53,7 +63,12 @@ void register_interpolate() {
     const inputs<T>& d = data<T>(n);
     std::vector<q_t> out(n);
     run(s, out, [&] {
-      for (std::size_t i = 0; i < n; ++i) out[i] = orient::slerp(d.q0[i], d.q1[i], d.t[i]);
+      const std::size_t count = n;
+      auto* const o = out.data();
+      const auto* const d_q0 = d.q0.data();
+      const auto* const d_q1 = d.q1.data();
+      const auto* const d_t = d.t.data();
+      for (std::size_t i = 0; i < count; ++i) o[i] = orient::slerp(d_q0[i], d_q1[i], d_t[i]);
     });
   });
   if constexpr (has_slerp_fast<q_t>::value) {
@@ -61,7 +76,12 @@ void register_interpolate() {
       const inputs<T>& d = data<T>(n);
       std::vector<q_t> out(n);
       run(s, out, [&] {
-        for (std::size_t i = 0; i < n; ++i) out[i] = slerp_fast(d.q0[i], d.q1[i], d.t[i]);
+        const std::size_t count = n;
+        auto* const o = out.data();
+        const auto* const d_q0 = d.q0.data();
+        const auto* const d_q1 = d.q1.data();
+        const auto* const d_t = d.t.data();
+        for (std::size_t i = 0; i < count; ++i) o[i] = slerp_fast(d_q0[i], d_q1[i], d_t[i]);
       });
     });
   }
@@ -69,7 +89,12 @@ void register_interpolate() {
     const inputs<T>& d = data<T>(n);
     std::vector<q_t> out(n);
     run(s, out, [&] {
-      for (std::size_t i = 0; i < n; ++i) out[i] = orient::nlerp(d.q0[i], d.q1[i], d.t[i]);
+      const std::size_t count = n;
+      auto* const o = out.data();
+      const auto* const d_q0 = d.q0.data();
+      const auto* const d_q1 = d.q1.data();
+      const auto* const d_t = d.t.data();
+      for (std::size_t i = 0; i < count; ++i) o[i] = orient::nlerp(d_q0[i], d_q1[i], d_t[i]);
     });
   });
 #endif

@@ -22,14 +22,22 @@ void register_quat() {
     const inputs<T>& d = data<T>(n);
     std::vector<v_t> out(n);
     run(s, out, [&] {
-      for (std::size_t i = 0; i < n; ++i) out[i] = d.q0[i] * d.v[i];
+      const std::size_t count = n;
+      auto* const o = out.data();
+      const auto* const d_q0 = d.q0.data();
+      const auto* const d_v = d.v.data();
+      for (std::size_t i = 0; i < count; ++i) o[i] = d_q0[i] * d_v[i];
     });
   });
   add("rotate", ty, "glm", [](benchmark::State& s, std::size_t n) {
     const inputs<T>& d = data<T>(n);
     std::vector<gv_t> out(n);
     run(s, out, [&] {
-      for (std::size_t i = 0; i < n; ++i) out[i] = d.g0[i] * d.gv[i];
+      const std::size_t count = n;
+      auto* const o = out.data();
+      const auto* const d_g0 = d.g0.data();
+      const auto* const d_gv = d.gv.data();
+      for (std::size_t i = 0; i < count; ++i) o[i] = d_g0[i] * d_gv[i];
     });
   });
 
@@ -39,8 +47,11 @@ void register_quat() {
     std::vector<v_t> out(n);
     q_t q = d.q0[0];
     run(s, out, [&] {
+      const std::size_t count = n;
+      auto* const o = out.data();
+      const auto* const d_v = d.v.data();
       benchmark::DoNotOptimize(q);
-      for (std::size_t i = 0; i < n; ++i) out[i] = q * d.v[i];
+      for (std::size_t i = 0; i < count; ++i) o[i] = q * d_v[i];
     });
   });
   add("rotate1", ty, "glm", [](benchmark::State& s, std::size_t n) {
@@ -48,8 +59,11 @@ void register_quat() {
     std::vector<gv_t> out(n);
     gq_t q = d.g0[0];
     run(s, out, [&] {
+      const std::size_t count = n;
+      auto* const o = out.data();
+      const auto* const d_gv = d.gv.data();
       benchmark::DoNotOptimize(q);
-      for (std::size_t i = 0; i < n; ++i) out[i] = q * d.gv[i];
+      for (std::size_t i = 0; i < count; ++i) o[i] = q * d_gv[i];
     });
   });
 
@@ -57,14 +71,22 @@ void register_quat() {
     const inputs<T>& d = data<T>(n);
     std::vector<q_t> out(n);
     run(s, out, [&] {
-      for (std::size_t i = 0; i < n; ++i) out[i] = d.q0[i] * d.q1[i];
+      const std::size_t count = n;
+      auto* const o = out.data();
+      const auto* const d_q0 = d.q0.data();
+      const auto* const d_q1 = d.q1.data();
+      for (std::size_t i = 0; i < count; ++i) o[i] = d_q0[i] * d_q1[i];
     });
   });
   add("mul", ty, "glm", [](benchmark::State& s, std::size_t n) {
     const inputs<T>& d = data<T>(n);
     std::vector<gq_t> out(n);
     run(s, out, [&] {
-      for (std::size_t i = 0; i < n; ++i) out[i] = d.g0[i] * d.g1[i];
+      const std::size_t count = n;
+      auto* const o = out.data();
+      const auto* const d_g0 = d.g0.data();
+      const auto* const d_g1 = d.g1.data();
+      for (std::size_t i = 0; i < count; ++i) o[i] = d_g0[i] * d_g1[i];
     });
   });
 
@@ -73,14 +95,22 @@ void register_quat() {
     const inputs<T>& d = data<T>(n);
     std::vector<q_t> out(n);
     run(s, out, [&] {
-      for (std::size_t i = 0; i < n; ++i) out[i] = orient::normalize(d.q0[i] + d.q1[i]);
+      const std::size_t count = n;
+      auto* const o = out.data();
+      const auto* const d_q0 = d.q0.data();
+      const auto* const d_q1 = d.q1.data();
+      for (std::size_t i = 0; i < count; ++i) o[i] = orient::normalize(d_q0[i] + d_q1[i]);
     });
   });
   add("normalize", ty, "glm", [](benchmark::State& s, std::size_t n) {
     const inputs<T>& d = data<T>(n);
     std::vector<gq_t> out(n);
     run(s, out, [&] {
-      for (std::size_t i = 0; i < n; ++i) out[i] = glm::normalize(d.g0[i] + d.g1[i]);
+      const std::size_t count = n;
+      auto* const o = out.data();
+      const auto* const d_g0 = d.g0.data();
+      const auto* const d_g1 = d.g1.data();
+      for (std::size_t i = 0; i < count; ++i) o[i] = glm::normalize(d_g0[i] + d_g1[i]);
     });
   });
 }
