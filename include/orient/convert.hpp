@@ -30,9 +30,11 @@ constexpr mat3<T> to_mat3(const quat<T>& q) noexcept {
   const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
   const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
   const T wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
-  return mat3<T>({T(1) - T(2) * (yy + zz), T(2) * (xy + wz), T(2) * (xz - wy)},
-                 {T(2) * (xy - wz), T(1) - T(2) * (xx + zz), T(2) * (yz + wx)},
-                 {T(2) * (xz + wy), T(2) * (yz - wx), T(1) - T(2) * (xx + yy)});
+  mat3<T> m;
+  m.c[0] = {T(1) - T(2) * (yy + zz), T(2) * (xy + wz), T(2) * (xz - wy)};
+  m.c[1] = {T(2) * (xy - wz), T(1) - T(2) * (xx + zz), T(2) * (yz + wx)};
+  m.c[2] = {T(2) * (xz + wy), T(2) * (yz - wx), T(1) - T(2) * (xx + yy)};
+  return m;
 }
 
 /// The 4×4 rotation matrix of the unit quaternion q (no translation).

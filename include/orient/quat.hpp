@@ -109,9 +109,13 @@ constexpr bool operator!=(const quat<T>& a, const quat<T>& b) noexcept {
 /// first).
 template <class T>
 constexpr vec3<T> operator*(const quat<T>& q, vec3<T> v) noexcept {
-  const vec3<T> u{q.x, q.y, q.z};
-  const vec3<T> t = T(2) * cross(u, v);
-  return v + q.w * t + cross(u, t);
+  const T tx = T(2) * (q.y * v.z - q.z * v.y), ty = T(2) * (q.z * v.x - q.x * v.z),
+          tz = T(2) * (q.x * v.y - q.y * v.x);
+  vec3<T> r;
+  r.x = (v.x + q.w * tx) + (q.y * tz - q.z * ty);
+  r.y = (v.y + q.w * ty) + (q.z * tx - q.x * tz);
+  r.z = (v.z + q.w * tz) + (q.x * ty - q.y * tx);
+  return r;
 }
 /// The same as q * v: rotates v by the unit quaternion q.
 template <class T>
