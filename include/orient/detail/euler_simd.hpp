@@ -10,8 +10,6 @@
 /// predictable branch for the three). float results are computed in double and rounded
 /// once per component.
 
-#include <iterator>
-
 #include "../quat.hpp"
 #include "attributes.hpp"
 #include "lanes.hpp"

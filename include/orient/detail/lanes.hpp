@@ -236,17 +236,26 @@ ORIENT_DETAIL_AVX2 inline sc_lanes<D> sincos_half(D x) noexcept {
   r = fnma(k, splat(P::pio2_2, D{}), r);    // exact
   r = fnma(k, splat(P::pio2_3, D{}), r);    // in [−π/4, π/4] + tiny
   const D u = r * r;
+  // sin r = r + r u Q(u), the last coefficient being 1 in double: one rounding at the end
+  // (r · (1 + u Q(u)) rounds twice, up to 1 ε instead of 0.5). r's sign bit put back:
+  // −0 + (+0) would give sin(−0) = +0 (sincos_quadrant does the same).
   constexpr std::size_t ns = std::size(trig_poly<T>::sin_c);
+  static_assert(static_cast<double>(trig_poly<T>::sin_c[ns - 1]) == 1.0);
   D s = bit_or(fma(r * u, horner_lanes<ns - 1>(trig_poly<T>::sin_c, u), r), sign_of(r));
   D c;
   if constexpr (std::is_same_v<T, double>) {
-    // 1 − r²/2 carried exactly, as there
+    // cos r = (1 − u/2) + u e + u² R(u) (the coefficient of u is −1/2 + e, e =
+    // cos_u_excess), with 1 − r²/2 carried exactly: its rounding error and that of r² go
+    // into the small terms, so the last add is the one rounding that counts, and e is
+    // kept unrounded (Horner's 1 + u (c + ...), with c = −1/2 − 1.1e-16 as stored,
+    // reaches 1.13 ulp on [0.7, 1]; this, 0.6).
     constexpr std::size_t nc = std::size(trig_poly<double>::cos_c);
+    static_assert(trig_poly<double>::cos_c[nc - 1] == 1.0);
     const D one = splat(1.0, D{}), half = splat(0.5, D{});
-    const D u_low = fms(r, r, u);
+    const D u_low = fms(r, r, u);  // r² = u + u_low exactly
     const D hu = half * u;
     const D w = one - hu;
-    const D w_error = (one - w) - hu;
+    const D w_error = (one - w) - hu;  // exact
     const D low = fma(splat(trig_poly<double>::cos_u_excess, D{}), u, fnma(half, u_low, w_error));
     c = w + fma(u * u, horner_lanes<nc - 2>(trig_poly<double>::cos_c, u), low);
   } else {
