@@ -634,3 +634,64 @@ TEST(EulerLanes, MatchLongDoubleAllSequences) {
             << static_cast<double>(d / std::numeric_limits<double>::epsilon()) << " eps\n";
 }
 #endif
+
+#if defined(ORIENT_DETAIL_EULER_SSE2)
+// The SSE2 float lanes (x86-64 builds without AVX2) run the scalar code's operations in
+// its order: its bits, signs of zeros included, wherever its range check (the sum of the
+// three |a/2| at most 8192) lets the polynomials take all three angles. Where only each
+// one is in range, the scalar code takes std::sin and std::cos and the lanes stay within
+// its 4 ε. Beyond the range, for infinity and for NaN the lanes decline. All 12
+// sequences; random angles, ±0, tiny ones, neighbours of multiples of π/2, the limit.
+TEST(EulerSse2Lanes, ScalarBitsAllSequences) {
+  orient_test::rng<float> r(93);
+  const std::vector<float> angles = {0.0f,        -0.0f,        1e-30f,      -3e-8f,
+                                     pi_v<float>, -pi_v<float>, 1.57079637f, -4.71238899f,
+                                     100.53f,     -1e4f,        16383.9f,    -16384.0f};
+  int same_bits = 0;
+  for (axes a : all_axes) {
+    for (int n = 0; n < 4000; ++n) {
+      const auto pick = [&] {
+        return n % 2 == 0 ? angles[static_cast<std::size_t>(r.engine()() % angles.size())]
+                          : r.uniform(-7.0f, 7.0f);
+      };
+      const float a1 = pick(), a2 = pick(), a3 = pick();
+      detail::with_axes(a, [&](auto i, auto j, auto k) {
+        constexpr int I = decltype(i)::value, J = decltype(j)::value, K = decltype(k)::value;
+        quat<float> q;
+        ASSERT_TRUE((detail::extrinsic_to_quat_sse2<I, J, K>(a1, a2, a3, q)));
+        const quat<float> s = detail::extrinsic_to_quat<I, J, K>(a1, a2, a3);
+        const bool one_range = std::fabs(a1 / 2) + std::fabs(a2 / 2) + std::fabs(a3 / 2) <= 8192;
+#if !defined(__FMA__)
+        if (one_range) {
+          EXPECT_TRUE(orient_test::same_value(q, s))
+              << convention_name(a, frame::world) << ": " << a1 << " " << a2 << " " << a3;
+          ++same_bits;
+        }
+#endif
+        const quat<long double> ref = detail::extrinsic_to_quat<I, J, K, long double>(a1, a2, a3);
+        const quat<long double> ql = quat<long double>::from_xyzw(q.x, q.y, q.z, q.w);
+        EXPECT_LE(2 * std::fmin(norm(ql - ref), norm(ql + ref)), to_quat_tol<float>())
+            << convention_name(a, frame::world) << ": " << a1 << " " << a2 << " " << a3;
+        EXPECT_TRUE(orient_test::same_value(detail::euler_to_quat<I, J, K>(a1, a2, a3), q));
+      });
+    }
+    const float inf = std::numeric_limits<float>::infinity();
+    for (float bad : {std::numeric_limits<float>::quiet_NaN(), inf, -inf, 16384.01f, -1e30f}) {
+      detail::with_axes(a, [&](auto i, auto j, auto k) {
+        constexpr int I = decltype(i)::value, J = decltype(j)::value, K = decltype(k)::value;
+        quat<float> q = quat<float>::identity();
+        EXPECT_FALSE((detail::extrinsic_to_quat_sse2<I, J, K>(0.5f, bad, 1.0f, q)));
+        EXPECT_FALSE((detail::extrinsic_to_quat_sse2<I, J, K>(bad, 0.5f, 1.0f, q)));
+        EXPECT_FALSE((detail::extrinsic_to_quat_sse2<I, J, K>(0.5f, 1.0f, bad, q)));
+        EXPECT_EQ(q.w, 1.0f);  // untouched
+        // The public path: the scalar code's result.
+        EXPECT_TRUE(orient_test::same_value(detail::euler_to_quat<I, J, K>(0.5f, bad, 1.0f),
+                                            detail::extrinsic_to_quat<I, J, K>(0.5f, bad, 1.0f)));
+      });
+    }
+  }
+#if !defined(__FMA__)
+  EXPECT_GT(same_bits, 12 * 3000);  // the bit comparison ran
+#endif
+}
+#endif

@@ -279,7 +279,7 @@ ORIENT_DETAIL_NOINLINE quat<T> extrinsic_to_quat_outline(T a1, T a2, T a3) noexc
 }
 
 /// What the public conversions call: on SIMD lanes where the build has them (float and
-/// double, euler_simd.hpp), else extrinsic_to_quat.
+/// double with AVX2, float on SSE2 without it: euler_simd.hpp), else extrinsic_to_quat.
 template <int I, int J, int K, class T>
 ORIENT_DETAIL_ALWAYS_INLINE quat<T> euler_to_quat(T a1, T a2, T a3) noexcept {
 #if defined(ORIENT_DETAIL_EULER_SIMD)
@@ -289,6 +289,12 @@ ORIENT_DETAIL_ALWAYS_INLINE quat<T> euler_to_quat(T a1, T a2, T a3) noexcept {
                 (std::is_same_v<T, float> && !ORIENT_DETAIL_CALL_FREE)) {
     quat<T> q;
     if (extrinsic_to_quat_simd<I, J, K>(a1, a2, a3, q)) return q;
+    return extrinsic_to_quat_outline<I, J, K>(a1, a2, a3);
+  }
+#elif defined(ORIENT_DETAIL_EULER_SSE2)
+  if constexpr (std::is_same_v<T, float>) {
+    quat<T> q;
+    if (extrinsic_to_quat_sse2<I, J, K>(a1, a2, a3, q)) return q;
     return extrinsic_to_quat_outline<I, J, K>(a1, a2, a3);
   }
 #endif
