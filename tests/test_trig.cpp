@@ -8,8 +8,10 @@
 #include <cstring>
 #include <iostream>
 #include <limits>
+#include <orient/detail/atan2_lanes.hpp>
 #include <orient/detail/trig.hpp>
 #include <type_traits>
+#include <vector>
 
 #include "support/approx.hpp"
 #include "support/random.hpp"
@@ -81,6 +83,62 @@ TYPED_TEST(Trig, Atan2WholeDomain) {
   std::cout << "[measured] atan2 worst error: " << static_cast<double>(worst)
             << " eps (relative)\n";
 }
+
+#if defined(ORIENT_DETAIL_ATAN2_LANES)
+// The SSE2 lanes of atan2 (to_euler's three at once): the scalar atan2's bits, signs of
+// zeros and NaN included, in builds without fused multiply-adds; with them (where the
+// scalar code's steps may be contracted), within the same 2 ε of long double. Every
+// direction at many scales, tiny and huge ratios, and the special values with infinities.
+TEST(TrigLanes, Atan2IsTheScalarAtan2) {
+  orient_test::rng<float> r(82);
+  std::vector<float> ys, xs;
+  for (int i = 0; i <= 40000; ++i) {
+    const long double t = -3.141592653589793238462643383279502884L +
+                          6.283185307179586476925286766559005768L * i / 40000;
+    for (long double scale : {1e-30L, 1e-3L, 1.0L, 7.5L, 1e20L}) {
+      ys.push_back(static_cast<float>(scale * std::sin(t)));
+      xs.push_back(static_cast<float>(scale * std::cos(t)));
+    }
+  }
+  for (int i = 0; i < 20000; ++i) {
+    const float big = r.uniform(0.5f, 2.0f), small = big * std::pow(10.0f, -r.uniform(0.0f, 30.0f));
+    ys.insert(ys.end(), {small, -small, big, -big});
+    xs.insert(xs.end(), {-big, big, small, -small});
+  }
+  const float inf = std::numeric_limits<float>::infinity(),
+              nan = std::numeric_limits<float>::quiet_NaN();
+  for (float y : {0.0f, -0.0f, 1.0f, -1.0f, inf, -inf, nan})
+    for (float x : {0.0f, -0.0f, 1.0f, -1.0f, inf, -inf, nan}) ys.push_back(y), xs.push_back(x);
+  while (ys.size() % 4 != 0) ys.push_back(1.0f), xs.push_back(1.0f);
+  long double worst = 0;
+  for (std::size_t i = 0; i < ys.size(); i += 4) {
+    alignas(16) float got[4];
+    _mm_store_ps(got, orient::detail::atan2_lanes(_mm_loadu_ps(&ys[i]), _mm_loadu_ps(&xs[i])));
+    for (std::size_t j = 0; j < 4; ++j) {
+      const float y = ys[i + j], x = xs[i + j], scalar = orient::detail::atan2(y, x);
+#if !defined(__FMA__)
+      ASSERT_TRUE(orient_test::same_value(got[j], scalar)) << y << ", " << x;
+#endif
+      if (std::isnan(y) || std::isnan(x)) {
+        ASSERT_TRUE(std::isnan(got[j])) << y << ", " << x;
+      } else if (std::isfinite(y) && std::isfinite(x)) {
+        const long double ref =
+            std::atan2(static_cast<long double>(y), static_cast<long double>(x));
+        const long double e = ref == 0
+                                  ? std::fabs(got[j]) / std::numeric_limits<float>::denorm_min()
+                                  : std::fabs(got[j] - ref) /
+                                        (std::fabs(ref) * std::numeric_limits<float>::epsilon());
+        worst = std::fmax(worst, e);
+        ASSERT_LE(e, atan2_bound<float>()) << y << ", " << x;
+        if (y == 0) {
+          ASSERT_EQ(std::signbit(got[j]), std::signbit(y)) << y << ", " << x;
+        }
+      }
+    }
+  }
+  std::cout << "[measured] atan2 lanes worst error: " << static_cast<double>(worst) << " eps\n";
+}
+#endif
 
 TYPED_TEST(Trig, SinCosWholeDomain) {
   using T = TypeParam;

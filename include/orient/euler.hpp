@@ -23,6 +23,7 @@
 
 #include "angle.hpp"
 #include "convert.hpp"
+#include "detail/atan2_lanes.hpp"
 #include "detail/euler_simd.hpp"
 #include "detail/trig.hpp"
 #include "frame.hpp"
@@ -341,9 +342,25 @@ ORIENT_DETAIL_ALWAYS_INLINE euler_solution<T> extrinsic_from_quat(const quat<T>&
   const T c = proper ? qj : qj + q.w;
   const T d = proper ? qk : qk - qi;
   const T p = a * a + b * b, r = c * c + d * d;
+  const T tol = tolerance<T>::gimbal;
+#if defined(ORIENT_DETAIL_ATAN2_LANES)
+  if constexpr (std::is_same_v<T, float> && !ORIENT_DETAIL_CALL_FREE) {
+    // The three atan2 below on the lanes of one register, with the arguments they take
+    // off lock; at lock (and for NaN) the scalar code.
+    const __m128 y =
+        _mm_setr_ps(T(2) * detail::sqrt_nonneg(p * r), a * -d + b * c, a * d + b * c, 0.0f);
+    const __m128 x = _mm_setr_ps(p - r, a * c - b * -d, a * c - b * d, 1.0f);
+    alignas(16) float angle[4];
+    _mm_store_ps(angle, atan2_lanes(y, x));
+    if (angle[0] > tol && angle[0] < pi_v<T> - tol) {
+      return {euler<T>(angle[1], proper ? angle[0] : angle[0] - half_pi_v<T>,
+                       angle[2] * T(proper ? 1 : sign)),
+              lock_state::none};
+    }
+  }
+#endif
   // middle = 2 atan2(√r, √p) = atan2(2√(pr), p − r): one square root, accurate at 0 and π.
   const T middle = detail::atan2(T(2) * detail::sqrt_nonneg(p * r), p - r);
-  const T tol = tolerance<T>::gimbal;
   const bool low = middle <= tol, high = middle >= pi_v<T> - tol;
   // a1 = arg((a + ib)(c − id)), a3 = arg((a + ib)(c + id)); at lock one of the half
   // angles is undefined and the other is doubled: arg(z²).
