@@ -635,19 +635,92 @@ TEST(EulerLanes, MatchLongDoubleAllSequences) {
 }
 #endif
 
+#if defined(ORIENT_DETAIL_ATAN2_LANES)
+// float quaternion -> Euler with its three atan2 on SSE2 lanes against the scalar code
+// (extrinsic_from_quat's lanes = false), all 12 sequences, both lock rules (zero_first, for
+// frame::object). Without FMA: the same angles to the bit and the same lock state. With
+// FMA (which the scalar code may contract): where both give the same lock state, angles
+// within 16 ε. Random unit and non-unit quaternions, ones with zero, subnormal, infinite
+// or NaN components, and scans across both edges of the gimbal tolerance (middle angles
+// at the singular value ± (1 + k/64) tolerances).
+TEST(EulerAtan2Lanes, SameAnglesAsTheScalarCode) {
+  orient_test::rng<float> r(94);
+  std::vector<quat<float>> qs;
+  for (int n = 0; n < 3000; ++n) {
+    const float s = n % 3 == 0 ? r.uniform(0.01f, 100.0f) : 1.0f;
+    qs.push_back(normalize(quat<float>::from_xyzw(r.uniform(-1.0f, 1.0f), r.uniform(-1.0f, 1.0f),
+                                                  r.uniform(-1.0f, 1.0f), r.uniform(-1.0f, 1.0f))) *
+                 s);
+  }
+  const float inf = std::numeric_limits<float>::infinity(),
+              nan = std::numeric_limits<float>::quiet_NaN();
+  for (float v : {0.0f, -0.0f, 1e-40f, 0.5f, -1.0f, inf, nan}) {
+    qs.push_back(quat<float>::from_xyzw(v, 0.5f, -0.5f, 0.5f));
+    qs.push_back(quat<float>::from_xyzw(0.5f, v, 0.0f, -0.5f));
+    qs.push_back(quat<float>::from_xyzw(-0.0f, 0.5f, v, 0.5f));
+    qs.push_back(quat<float>::from_xyzw(0.5f, -0.5f, 0.5f, v));
+  }
+  const float tol = tolerance<float>::gimbal;
+  for (axes a : all_axes) {
+    for (bool high : {false, true}) {
+      for (int k = -96; k <= 96; ++k) {
+        const float from_edge = tol * (1.0f + static_cast<float>(k) / 64.0f);
+        const float raw = high ? pi_v<float> - from_edge : from_edge;  // middle in [0, π]
+        const float middle = is_proper(a) ? raw : raw - half_pi_v<float>;
+        qs.push_back(to_quat(euler<float>(r.uniform(-3.0f, 3.0f), middle, r.uniform(-3.0f, 3.0f)),
+                             a, frame::world));
+      }
+    }
+  }
+  std::size_t compared = 0;
+  for (axes a : all_axes) {
+    for (bool zero_first : {false, true}) {
+      for (const quat<float>& q : qs) {
+        detail::with_axes(a, [&](auto i, auto j, auto k) {
+          constexpr int I = decltype(i)::value, J = decltype(j)::value, K = decltype(k)::value;
+          const detail::euler_solution<float> lanes =
+              detail::extrinsic_from_quat<I, J, K>(q, zero_first);
+          const detail::euler_solution<float> scalar =
+              detail::extrinsic_from_quat<I, J, K, float, false>(q, zero_first);
+          const euler<float>&e = lanes.angles, &f = scalar.angles;
+#if !defined(__FMA__)
+          EXPECT_TRUE(lanes.lock == scalar.lock) << convention_name(a, frame::world);
+          EXPECT_TRUE(orient_test::same_value(e.first, f.first) &&
+                      orient_test::same_value(e.second, f.second) &&
+                      orient_test::same_value(e.third, f.third))
+              << convention_name(a, frame::world) << " " << zero_first << ": " << q.x << " " << q.y
+              << " " << q.z << " " << q.w;
+          ++compared;
+#else
+          if (lanes.lock == scalar.lock && std::isfinite(f.first + f.second + f.third)) {
+            const float d = std::fmax(std::fabs(wrap_rad(e.first - f.first)),
+                                      std::fmax(std::fabs(e.second - f.second),
+                                                std::fabs(wrap_rad(e.third - f.third))));
+            EXPECT_LE(d, 16 * std::numeric_limits<float>::epsilon())
+                << convention_name(a, frame::world);
+            ++compared;
+          }
+#endif
+        });
+      }
+    }
+  }
+  EXPECT_GT(compared, qs.size() * 12);  // most of the 24 × qs pairs compared
+}
+#endif
+
 #if defined(ORIENT_DETAIL_EULER_SSE2)
-// The SSE2 float lanes (x86-64 builds without AVX2) run the scalar code's operations in
-// its order: its bits, signs of zeros included, wherever its range check (the sum of the
-// three |a/2| at most 8192) lets the polynomials take all three angles. Where only each
-// one is in range, the scalar code takes std::sin and std::cos and the lanes stay within
-// its 4 ε. Beyond the range, for infinity and for NaN the lanes decline. All 12
-// sequences; random angles, ±0, tiny ones, neighbours of multiples of π/2, the limit.
+// The SSE2 float lanes (x86-64 builds without AVX2 and FMA) run the scalar code's
+// operations in its order: without FMA its bits, signs of zeros included, wherever each
+// |a/2| is at most 8192 (where the scalar code takes the polynomials too); with FMA (which
+// the scalar code may contract) within its 4 ε. Beyond that range, for infinity and for
+// NaN the lanes decline. All 12 sequences; random angles, ±0, tiny and subnormal ones,
+// neighbours of multiples of π/2, the limit, sums of the three beyond it.
 TEST(EulerSse2Lanes, ScalarBitsAllSequences) {
   orient_test::rng<float> r(93);
-  const std::vector<float> angles = {0.0f,        -0.0f,        1e-30f,      -3e-8f,
-                                     pi_v<float>, -pi_v<float>, 1.57079637f, -4.71238899f,
-                                     100.53f,     -1e4f,        16383.9f,    -16384.0f};
-  int same_bits = 0;
+  const std::vector<float> angles = {0.0f,    -0.0f,       1e-30f,       -3e-8f,      1e-40f,
+                                     -1e-45f, pi_v<float>, -pi_v<float>, 1.57079637f, -4.71238899f,
+                                     100.53f, -1e4f,       16383.9f,     -16384.0f};
   for (axes a : all_axes) {
     for (int n = 0; n < 4000; ++n) {
       const auto pick = [&] {
@@ -660,13 +733,12 @@ TEST(EulerSse2Lanes, ScalarBitsAllSequences) {
         quat<float> q;
         ASSERT_TRUE((detail::extrinsic_to_quat_sse2<I, J, K>(a1, a2, a3, q)));
         const quat<float> s = detail::extrinsic_to_quat<I, J, K>(a1, a2, a3);
-        const bool one_range = std::fabs(a1 / 2) + std::fabs(a2 / 2) + std::fabs(a3 / 2) <= 8192;
 #if !defined(__FMA__)
-        if (one_range) {
-          EXPECT_TRUE(orient_test::same_value(q, s))
-              << convention_name(a, frame::world) << ": " << a1 << " " << a2 << " " << a3;
-          ++same_bits;
-        }
+        EXPECT_TRUE(orient_test::same_value(q, s))
+            << convention_name(a, frame::world) << ": " << a1 << " " << a2 << " " << a3;
+#else
+        EXPECT_LE(rotation_angle_error(q, s), 2 * to_quat_tol<float>())
+            << convention_name(a, frame::world) << ": " << a1 << " " << a2 << " " << a3;
 #endif
         const quat<long double> ref = detail::extrinsic_to_quat<I, J, K, long double>(a1, a2, a3);
         const quat<long double> ql = quat<long double>::from_xyzw(q.x, q.y, q.z, q.w);
@@ -690,8 +762,5 @@ TEST(EulerSse2Lanes, ScalarBitsAllSequences) {
       });
     }
   }
-#if !defined(__FMA__)
-  EXPECT_GT(same_bits, 12 * 3000);  // the bit comparison ran
-#endif
 }
 #endif

@@ -88,7 +88,8 @@ TYPED_TEST(Trig, Atan2WholeDomain) {
 // The SSE2 lanes of atan2 (to_euler's three at once): the scalar atan2's bits, signs of
 // zeros and NaN included, in builds without fused multiply-adds; with them (where the
 // scalar code's steps may be contracted), within the same 2 ε of long double. Every
-// direction at many scales, tiny and huge ratios, and the special values with infinities.
+// direction at many scales, tiny and huge ratios, and the special values with subnormals,
+// the largest floats, infinities and NaN.
 TEST(TrigLanes, Atan2IsTheScalarAtan2) {
   orient_test::rng<float> r(82);
   std::vector<float> ys, xs;
@@ -107,8 +108,13 @@ TEST(TrigLanes, Atan2IsTheScalarAtan2) {
   }
   const float inf = std::numeric_limits<float>::infinity(),
               nan = std::numeric_limits<float>::quiet_NaN();
-  for (float y : {0.0f, -0.0f, 1.0f, -1.0f, inf, -inf, nan})
-    for (float x : {0.0f, -0.0f, 1.0f, -1.0f, inf, -inf, nan}) ys.push_back(y), xs.push_back(x);
+  const float sub = std::numeric_limits<float>::denorm_min(),
+              half_min = std::numeric_limits<float>::min() / 2,
+              max = std::numeric_limits<float>::max();
+  const std::vector<float> special = {0.0f,      -0.0f, 1.0f, -1.0f, sub,  -sub, half_min,
+                                      -half_min, max,   -max, inf,   -inf, nan};
+  for (float y : special)
+    for (float x : special) ys.push_back(y), xs.push_back(x);
   while (ys.size() % 4 != 0) ys.push_back(1.0f), xs.push_back(1.0f);
   long double worst = 0;
   for (std::size_t i = 0; i < ys.size(); i += 4) {
@@ -118,16 +124,20 @@ TEST(TrigLanes, Atan2IsTheScalarAtan2) {
       const float y = ys[i + j], x = xs[i + j], scalar = orient::detail::atan2(y, x);
 #if !defined(__FMA__)
       ASSERT_TRUE(orient_test::same_value(got[j], scalar)) << y << ", " << x;
+#else
+      ASSERT_EQ(std::isnan(got[j]), std::isnan(scalar)) << y << ", " << x;
 #endif
       if (std::isnan(y) || std::isnan(x)) {
         ASSERT_TRUE(std::isnan(got[j])) << y << ", " << x;
       } else if (std::isfinite(y) && std::isfinite(x)) {
         const long double ref =
             std::atan2(static_cast<long double>(y), static_cast<long double>(x));
-        const long double e = ref == 0
-                                  ? std::fabs(got[j]) / std::numeric_limits<float>::denorm_min()
-                                  : std::fabs(got[j] - ref) /
-                                        (std::fabs(ref) * std::numeric_limits<float>::epsilon());
+        // Relative in units of ε; for results below the normal range, in units of the
+        // smallest subnormal (the same scale at the boundary).
+        const long double e =
+            std::fabs(got[j] - ref) /
+            std::fmax(std::fabs(ref) * std::numeric_limits<float>::epsilon(),
+                      static_cast<long double>(std::numeric_limits<float>::denorm_min()));
         worst = std::fmax(worst, e);
         ASSERT_LE(e, atan2_bound<float>()) << y << ", " << x;
         if (y == 0) {

@@ -280,7 +280,8 @@ ORIENT_DETAIL_NOINLINE quat<T> extrinsic_to_quat_outline(T a1, T a2, T a3) noexc
 }
 
 /// What the public conversions call: on SIMD lanes where the build has them (float and
-/// double with AVX2, float on SSE2 without it: euler_simd.hpp), else extrinsic_to_quat.
+/// double with AVX2 and FMA, float on SSE2 without them: euler_simd.hpp), else
+/// extrinsic_to_quat.
 template <int I, int J, int K, class T>
 ORIENT_DETAIL_ALWAYS_INLINE quat<T> euler_to_quat(T a1, T a2, T a3) noexcept {
 #if defined(ORIENT_DETAIL_EULER_SIMD)
@@ -328,8 +329,9 @@ ORIENT_DETAIL_ALWAYS_INLINE T arg_product(T ur, T ui, T vr, T vi) noexcept {
 /// product of two complex numbers, so they are already in (−π, π]. At lock (within
 /// tolerance<T>::gimbal), a3 = 0 and a1 carries the whole turn; with zero_first it is the
 /// other way round (what frame::object needs after the reversal). q need not be unit
-/// (every formula is scale-free) but |q|⁴ must not overflow.
-template <int I, int J, int K, class T>
+/// (every formula is scale-free) but |q|⁴ must not overflow. lanes = false keeps the
+/// scalar atan2 where float would take the SSE2 lanes below (for the tests).
+template <int I, int J, int K, class T, bool lanes = true>
 ORIENT_DETAIL_ALWAYS_INLINE euler_solution<T> extrinsic_from_quat(const quat<T>& q,
                                                                   bool zero_first) noexcept {
   constexpr bool proper = I == K;
@@ -344,7 +346,7 @@ ORIENT_DETAIL_ALWAYS_INLINE euler_solution<T> extrinsic_from_quat(const quat<T>&
   const T p = a * a + b * b, r = c * c + d * d;
   const T tol = tolerance<T>::gimbal;
 #if defined(ORIENT_DETAIL_ATAN2_LANES)
-  if constexpr (std::is_same_v<T, float> && !ORIENT_DETAIL_CALL_FREE) {
+  if constexpr (lanes && std::is_same_v<T, float> && !ORIENT_DETAIL_CALL_FREE) {
     // The three atan2 below on the lanes of one register, with the arguments they take
     // off lock; at lock (and for NaN) the scalar code.
     const __m128 y =

@@ -5,11 +5,13 @@
 /// operations in its order and its selects as bit masks. Without fused multiply-adds (SSE2
 /// has none, and then neither has the scalar code) each lane is the scalar result to the
 /// bit; with them, the scalar code's contractions may round differently, within its bound.
+/// Only where float arithmetic itself is SSE2's (__SSE2_MATH__: every x86-64 build; not
+/// 32-bit x87 code, whose scalar results differ).
 
 #include "attributes.hpp"
 #include "trig.hpp"
 
-#if defined(__SSE2__) && (defined(__GNUC__) || defined(__clang__))
+#if defined(__SSE2__) && defined(__SSE2_MATH__) && (defined(__GNUC__) || defined(__clang__))
 #define ORIENT_DETAIL_ATAN2_LANES 1
 #include <emmintrin.h>
 

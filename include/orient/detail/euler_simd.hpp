@@ -8,8 +8,8 @@
 /// where the scalar code runs the reduction and both polynomials once per angle. Angles
 /// beyond the reduction's range (|a/2| > 1e5), infinity and NaN take the scalar code (one
 /// predictable branch for the three). float results are computed in double and rounded
-/// once per component. In x86-64 builds without AVX2, float conversions take the four
-/// float lanes of SSE2 instead (the second part below).
+/// once per component. In x86-64 builds without AVX2 and FMA, float conversions take the
+/// four float lanes of SSE2 instead (the second part below).
 
 #include "../quat.hpp"
 #include "attributes.hpp"
@@ -131,13 +131,15 @@ ORIENT_DETAIL_ALWAYS_INLINE bool extrinsic_to_quat_simd(T a1, T a2, T a3, quat<T
 
 }  // namespace orient::detail
 
-#elif defined(__SSE2__) && (defined(__GNUC__) || defined(__clang__))
-// Builds without AVX2 (the x86-64 default): float only, on the four float lanes that SSE2
-// always has. The three half angles go through trig.hpp's float reduction and polynomials
-// together, with sincos_reduced's operations in its order (SSE2 has no fused multiply-add,
-// so neither has the scalar code), and the two products are lane-wise; so the result is
-// extrinsic_to_quat's to the bit wherever its range check lets the polynomials take all
-// three angles. The scalar code runs the reduction and both polynomials once per angle:
+#elif defined(__SSE2__) && defined(__SSE2_MATH__) && (defined(__GNUC__) || defined(__clang__))
+// Builds without AVX2 and FMA (the x86-64 default): float only, on the four float lanes
+// that SSE2 always has. The three half angles go through trig.hpp's float reduction and
+// polynomials together, with sincos_reduced's operations in its order, and the two
+// products are lane-wise. Without FMA (SSE2 has none, and then neither has the scalar
+// code) the result is extrinsic_to_quat's to the bit wherever each |a/2| ≤ 8192, the
+// range in which the scalar code takes the polynomials too; a build with FMA but not AVX2
+// may contract the scalar code's steps, within its bound. The scalar code runs the
+// reduction and both polynomials once per angle:
 // a loop of float to_quat(rpy) at -O2 took 15.4 ns per conversion with g++ and 16.2 with
 // clang++, on these lanes 9.5 and 8.7 (GLM's sinf/cosf loop 11.1 and 14.2). double stays
 // scalar: it is already 0.76 of GLM's time with g++ -O2 (GLM's double sin and cos cost more).
@@ -174,8 +176,9 @@ ORIENT_DETAIL_ALWAYS_INLINE bool extrinsic_to_quat_sse2(float a1, float a2, floa
   // sincos_reduced: k = round(2x/π) by the magic constant, whose low bits then hold k
   // mod 4; r = x − k π/2 in three parts.
   const __m128 magic = _mm_set1_ps(P::round_magic);
-  const __m128 shifted =
-      _mm_add_ps(_mm_mul_ps(x, _mm_set1_ps(0.636619772367581343075535053490057448f)), magic);
+  const __m128 shifted = _mm_add_ps(
+      _mm_mul_ps(x, _mm_set1_ps(static_cast<float>(0.636619772367581343075535053490057448L))),
+      magic);
   const __m128 k = _mm_sub_ps(shifted, magic);
   __m128 r = _mm_sub_ps(x, _mm_mul_ps(k, _mm_set1_ps(P::pio2_1)));
   r = _mm_sub_ps(r, _mm_mul_ps(k, _mm_set1_ps(P::pio2_2)));
