@@ -635,54 +635,54 @@ TEST(EulerLanes, MatchLongDoubleAllSequences) {
 }
 #endif
 
-#if defined(ORIENT_DETAIL_ATAN2_LANES)
-// float quaternion -> Euler with its three atan2 on SSE2 lanes against the scalar code
-// (extrinsic_from_quat's lanes = false), all 12 sequences, both lock rules (zero_first, for
-// frame::object). Without FMA: the same angles to the bit and the same lock state. With
-// FMA (which the scalar code may contract): where both give the same lock state, angles
-// within 16 ε. Random unit and non-unit quaternions, ones with zero, subnormal, infinite
+// Quaternion -> Euler by its fast paths (float: the three atan2 on SSE2 lanes; double:
+// the lock test after all three) against the plain code (extrinsic_from_quat's lanes =
+// false), all 12 sequences, both lock rules (zero_first, for frame::object). Without FMA:
+// the same angles to the bit and the same lock state. With FMA (which the compiler may
+// contract differently in the two): where both give the same lock state, angles within
+// 16 ε. Random unit and non-unit quaternions, ones with zero, subnormal, infinite
 // or NaN components, and scans across both edges of the gimbal tolerance (middle angles
 // at the singular value ± (1 + k/64) tolerances).
-TEST(EulerAtan2Lanes, SameAnglesAsTheScalarCode) {
-  orient_test::rng<float> r(94);
-  std::vector<quat<float>> qs;
+template <class T>
+void from_quat_fast_path_matches() {
+  orient_test::rng<T> r(94);
+  std::vector<quat<T>> qs;
   for (int n = 0; n < 3000; ++n) {
-    const float s = n % 3 == 0 ? r.uniform(0.01f, 100.0f) : 1.0f;
-    qs.push_back(normalize(quat<float>::from_xyzw(r.uniform(-1.0f, 1.0f), r.uniform(-1.0f, 1.0f),
-                                                  r.uniform(-1.0f, 1.0f), r.uniform(-1.0f, 1.0f))) *
+    const T s = n % 3 == 0 ? r.uniform(T(0.01), T(100)) : T(1);
+    qs.push_back(normalize(quat<T>::from_xyzw(r.uniform(T(-1), T(1)), r.uniform(T(-1), T(1)),
+                                              r.uniform(T(-1), T(1)), r.uniform(T(-1), T(1)))) *
                  s);
   }
-  const float inf = std::numeric_limits<float>::infinity(),
-              nan = std::numeric_limits<float>::quiet_NaN();
-  for (float v : {0.0f, -0.0f, 1e-40f, 0.5f, -1.0f, inf, nan}) {
-    qs.push_back(quat<float>::from_xyzw(v, 0.5f, -0.5f, 0.5f));
-    qs.push_back(quat<float>::from_xyzw(0.5f, v, 0.0f, -0.5f));
-    qs.push_back(quat<float>::from_xyzw(-0.0f, 0.5f, v, 0.5f));
-    qs.push_back(quat<float>::from_xyzw(0.5f, -0.5f, 0.5f, v));
+  const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+  for (T v : {T(0), T(-0.0), std::numeric_limits<T>::denorm_min() * 8, T(0.5), T(-1), inf, nan}) {
+    qs.push_back(quat<T>::from_xyzw(v, T(0.5), T(-0.5), T(0.5)));
+    qs.push_back(quat<T>::from_xyzw(T(0.5), v, T(0), T(-0.5)));
+    qs.push_back(quat<T>::from_xyzw(T(-0.0), T(0.5), v, T(0.5)));
+    qs.push_back(quat<T>::from_xyzw(T(0.5), T(-0.5), T(0.5), v));
   }
-  const float tol = tolerance<float>::gimbal;
+  const T tol = tolerance<T>::gimbal;
   for (axes a : all_axes) {
     for (bool high : {false, true}) {
       for (int k = -96; k <= 96; ++k) {
-        const float from_edge = tol * (1.0f + static_cast<float>(k) / 64.0f);
-        const float raw = high ? pi_v<float> - from_edge : from_edge;  // middle in [0, π]
-        const float middle = is_proper(a) ? raw : raw - half_pi_v<float>;
-        qs.push_back(to_quat(euler<float>(r.uniform(-3.0f, 3.0f), middle, r.uniform(-3.0f, 3.0f)),
-                             a, frame::world));
+        const T from_edge = tol * (T(1) + static_cast<T>(k) / T(64));
+        const T raw = high ? pi_v<T> - from_edge : from_edge;  // middle in [0, π]
+        const T middle = is_proper(a) ? raw : raw - half_pi_v<T>;
+        qs.push_back(to_quat(euler<T>(r.uniform(T(-3), T(3)), middle, r.uniform(T(-3), T(3))), a,
+                             frame::world));
       }
     }
   }
   std::size_t compared = 0;
   for (axes a : all_axes) {
     for (bool zero_first : {false, true}) {
-      for (const quat<float>& q : qs) {
+      for (const quat<T>& q : qs) {
         detail::with_axes(a, [&](auto i, auto j, auto k) {
           constexpr int I = decltype(i)::value, J = decltype(j)::value, K = decltype(k)::value;
-          const detail::euler_solution<float> lanes =
+          const detail::euler_solution<T> lanes =
               detail::extrinsic_from_quat<I, J, K>(q, zero_first);
-          const detail::euler_solution<float> scalar =
-              detail::extrinsic_from_quat<I, J, K, float, false>(q, zero_first);
-          const euler<float>&e = lanes.angles, &f = scalar.angles;
+          const detail::euler_solution<T> scalar =
+              detail::extrinsic_from_quat<I, J, K, T, false>(q, zero_first);
+          const euler<T>&e = lanes.angles, &f = scalar.angles;
 #if !defined(__FMA__)
           EXPECT_TRUE(lanes.lock == scalar.lock) << convention_name(a, frame::world);
           EXPECT_TRUE(orient_test::same_value(e.first, f.first) &&
@@ -693,10 +693,10 @@ TEST(EulerAtan2Lanes, SameAnglesAsTheScalarCode) {
           ++compared;
 #else
           if (lanes.lock == scalar.lock && std::isfinite(f.first + f.second + f.third)) {
-            const float d = std::fmax(std::fabs(wrap_rad(e.first - f.first)),
+            const T d = std::fmax(std::fabs(wrap_rad(e.first - f.first)),
                                       std::fmax(std::fabs(e.second - f.second),
                                                 std::fabs(wrap_rad(e.third - f.third))));
-            EXPECT_LE(d, 16 * std::numeric_limits<float>::epsilon())
+            EXPECT_LE(d, 16 * std::numeric_limits<T>::epsilon())
                 << convention_name(a, frame::world);
             ++compared;
           }
@@ -707,7 +707,10 @@ TEST(EulerAtan2Lanes, SameAnglesAsTheScalarCode) {
   }
   EXPECT_GT(compared, qs.size() * 12);  // most of the 24 × qs pairs compared
 }
-#endif
+TEST(EulerFastFromQuat, SameAnglesAsThePlainCode) {
+  from_quat_fast_path_matches<float>();
+  from_quat_fast_path_matches<double>();
+}
 
 #if defined(ORIENT_DETAIL_EULER_SSE2)
 // The SSE2 float lanes (x86-64 builds without AVX2 and FMA) run the scalar code's

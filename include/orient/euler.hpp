@@ -318,6 +318,16 @@ ORIENT_DETAIL_ALWAYS_INLINE T arg_product(T ur, T ui, T vr, T vi) noexcept {
   return detail::atan2(ur * vi + ui * vr, ur * vr - ui * vi);
 }
 
+/// Whether extrinsic_from_quat in double branches on the lock test first: not where a
+/// loop of its branch-free code vectorizes (g++ AVX-512, clang++ AVX2).
+#if defined(__clang__) && defined(__AVX2__)
+inline constexpr bool double_split_at_lock = false;
+#else
+inline constexpr bool double_split_at_lock = ORIENT_DETAIL_CALL_FREE == 0;
+#endif
+template <class T>
+constexpr bool split_at_lock = std::is_same_v<T, double>&& double_split_at_lock;
+
 /// The extrinsic angles (a1 about I, then a2 about J, then a3 about K) of the unit q:
 /// Bernardes and Viollet, "Quaternion to Euler angles conversion: a direct, general and
 /// computationally efficient method", PLOS ONE 2022, one code path for all 12 sequences.
@@ -361,6 +371,15 @@ ORIENT_DETAIL_ALWAYS_INLINE euler_solution<T> extrinsic_from_quat(const quat<T>&
     }
   }
 #endif
+  if constexpr (lanes && split_at_lock<T>) {
+    // The same three atan2 with the arguments they take off lock, so that none waits for
+    // the lock test; at lock (and for NaN) the code below.
+    const T m = detail::atan2(T(2) * detail::sqrt_nonneg(p * r), p - r);
+    const T a1 = arg_product(a, b, c, -d), a3 = arg_product(a, b, c, d);
+    if (m > tol && m < pi_v<T> - tol)
+      return {euler<T>(a1, proper ? m : m - half_pi_v<T>, a3 * T(proper ? 1 : sign)),
+              lock_state::none};
+  }
   // middle = 2 atan2(√r, √p) = atan2(2√(pr), p − r): one square root, accurate at 0 and π.
   const T middle = detail::atan2(T(2) * detail::sqrt_nonneg(p * r), p - r);
   const bool low = middle <= tol, high = middle >= pi_v<T> - tol;
