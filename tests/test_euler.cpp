@@ -8,6 +8,7 @@
 #include <iostream>
 #include <limits>
 #include <orient/euler.hpp>
+#include <type_traits>
 #include <vector>
 
 #include "support/approx.hpp"
@@ -637,12 +638,12 @@ TEST(EulerLanes, MatchLongDoubleAllSequences) {
 
 // Quaternion -> Euler by its fast paths (float: the three atan2 on SSE2 lanes; double:
 // the lock test after all three) against the plain code (extrinsic_from_quat's lanes =
-// false), all 12 sequences, both lock rules (zero_first, for frame::object). Without FMA:
-// the same angles to the bit and the same lock state. With FMA (which the compiler may
-// contract differently in the two): where both give the same lock state, angles within
-// 16 ε. Random unit and non-unit quaternions, ones with zero, subnormal, infinite
-// or NaN components, and scans across both edges of the gimbal tolerance (middle angles
-// at the singular value ± (1 + k/64) tolerances).
+// false), all 12 sequences, both lock rules (zero_first, for frame::object): the same
+// angles to the bit and the same lock state; for float with FMA (where the compiler
+// contracts the lanes and the scalar code differently), where both give the same lock
+// state, angles within 16 ε. Random unit and non-unit quaternions, ones with zero, subnormal,
+// infinite or NaN components, and scans across both edges of the gimbal tolerance (middle angles at
+// the singular value ± (1 + k/64) tolerances).
 template <class T>
 void from_quat_fast_path_matches() {
   orient_test::rng<T> r(94);
@@ -683,24 +684,29 @@ void from_quat_fast_path_matches() {
           const detail::euler_solution<T> scalar =
               detail::extrinsic_from_quat<I, J, K, T, false>(q, zero_first);
           const euler<T>&e = lanes.angles, &f = scalar.angles;
-#if !defined(__FMA__)
-          EXPECT_TRUE(lanes.lock == scalar.lock) << convention_name(a, frame::world);
-          EXPECT_TRUE(orient_test::same_value(e.first, f.first) &&
-                      orient_test::same_value(e.second, f.second) &&
-                      orient_test::same_value(e.third, f.third))
-              << convention_name(a, frame::world) << " " << zero_first << ": " << q.x << " " << q.y
-              << " " << q.z << " " << q.w;
-          ++compared;
+          // With FMA the float lanes are contracted too (within 16 ε then, where both give
+          // the same lock state); double's scalar paths round alike in every build.
+#if defined(__FMA__)
+          constexpr bool strict = std::is_same_v<T, double>;
 #else
-          if (lanes.lock == scalar.lock && std::isfinite(f.first + f.second + f.third)) {
-            const T d = std::fmax(std::fabs(wrap_rad(e.first - f.first)),
-                                      std::fmax(std::fabs(e.second - f.second),
-                                                std::fabs(wrap_rad(e.third - f.third))));
+          constexpr bool strict = true;
+#endif
+          if (strict) {
+            EXPECT_TRUE(lanes.lock == scalar.lock) << convention_name(a, frame::world);
+            EXPECT_TRUE(orient_test::same_value(e.first, f.first) &&
+                        orient_test::same_value(e.second, f.second) &&
+                        orient_test::same_value(e.third, f.third))
+                << convention_name(a, frame::world) << " " << zero_first << ": " << q.x << " "
+                << q.y << " " << q.z << " " << q.w;
+            ++compared;
+          } else if (lanes.lock == scalar.lock && std::isfinite(f.first + f.second + f.third)) {
+            const T d = std::fmax(
+                std::fabs(wrap_rad(e.first - f.first)),
+                std::fmax(std::fabs(e.second - f.second), std::fabs(wrap_rad(e.third - f.third))));
             EXPECT_LE(d, 16 * std::numeric_limits<T>::epsilon())
                 << convention_name(a, frame::world);
             ++compared;
           }
-#endif
         });
       }
     }

@@ -312,9 +312,16 @@ struct euler_solution {
   lock_state lock;
 };
 
-/// arg(u v) for the complex numbers u = (ur, ui), v = (vr, vi), in (−π, π].
+/// arg(u v) for the complex numbers u = (ur, ui), v = (vr, vi), in (−π, π]. In builds
+/// with FMA the two contractions are spelled out: the compiler would otherwise contract
+/// each inlined copy its own way, and extrinsic_from_quat's two paths would differ in the
+/// last bit (or give π against −π where a sum is ±0).
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE T arg_product(T ur, T ui, T vr, T vi) noexcept {
+#if defined(__FMA__)
+  if constexpr (has_trig_poly<T>)
+    return detail::atan2(std::fma(ur, vi, ui * vr), std::fma(ur, vr, -(ui * vi)));
+#endif
   return detail::atan2(ur * vi + ui * vr, ur * vr - ui * vi);
 }
 
