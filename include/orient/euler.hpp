@@ -312,28 +312,65 @@ struct euler_solution {
   lock_state lock;
 };
 
-/// arg(u v) for the complex numbers u = (ur, ui), v = (vr, vi), in (−π, π]. In builds
-/// with FMA the two contractions are spelled out: the compiler would otherwise contract
-/// each inlined copy its own way, and extrinsic_from_quat's two paths would differ in the
-/// last bit (or give π against −π where a sum is ±0).
+/// The product u v of the complex numbers u = (ur, ui), v = (vr, vi), and arg(u v) in
+/// (−π, π]. In builds with FMA the two contractions are spelled out: the compiler would
+/// otherwise contract each inlined copy its own way, and extrinsic_from_quat's two paths
+/// (off_lock_angles and the plain code) would differ in the last bit (or give π against
+/// −π where a sum is ±0).
+template <class T>
+struct complex_parts {
+  T im, re;
+};
+template <class T>
+ORIENT_DETAIL_ALWAYS_INLINE complex_parts<T> product_parts(T ur, T ui, T vr, T vi) noexcept {
+#if defined(__FMA__)
+  if constexpr (has_trig_poly<T>) return {std::fma(ur, vi, ui * vr), std::fma(ur, vr, -(ui * vi))};
+#endif
+  return {ur * vi + ui * vr, ur * vr - ui * vi};
+}
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE T arg_product(T ur, T ui, T vr, T vi) noexcept {
-#if defined(__FMA__)
-  if constexpr (has_trig_poly<T>)
-    return detail::atan2(std::fma(ur, vi, ui * vr), std::fma(ur, vr, -(ui * vi)));
-#endif
-  return detail::atan2(ur * vi + ui * vr, ur * vr - ui * vi);
+  const complex_parts<T> z = product_parts(ur, ui, vr, vi);
+  return detail::atan2(z.im, z.re);
 }
 
-/// Whether extrinsic_from_quat in double branches on the lock test first: not where a
-/// loop of its branch-free code vectorizes (g++ AVX-512, clang++ AVX2).
+/// Whether extrinsic_from_quat takes its three atan2 with the off-lock arguments before
+/// the lock test (off_lock_angles): not where a loop of its branch-free code vectorizes
+/// (g++ AVX-512 for both types, clang++ AVX2 for double); float only with the SSE2 lanes.
 #if defined(__clang__) && defined(__AVX2__)
-inline constexpr bool double_split_at_lock = false;
+inline constexpr bool double_off_lock_first = false;
 #else
-inline constexpr bool double_split_at_lock = ORIENT_DETAIL_CALL_FREE == 0;
+inline constexpr bool double_off_lock_first = true;
+#endif
+#if defined(ORIENT_DETAIL_ATAN2_LANES)
+inline constexpr bool float_off_lock_first = true;
+#else
+inline constexpr bool float_off_lock_first = false;
 #endif
 template <class T>
-constexpr bool split_at_lock = std::is_same_v<T, double>&& double_split_at_lock;
+constexpr bool off_lock_first =
+    !ORIENT_DETAIL_CALL_FREE && ((std::is_same_v<T, float> && float_off_lock_first) ||
+                                 (std::is_same_v<T, double> && double_off_lock_first));
+
+/// atan2 of the middle angle's (y, x) and the off-lock a1 = arg((a + ib)(c − id)) and
+/// a3 = arg((a + ib)(c + id)), as [middle, a1, a3]: float on the lanes of one SSE2
+/// register, double one after the other.
+template <class T>
+ORIENT_DETAIL_ALWAYS_INLINE void off_lock_angles(T my, T mx, T a, T b, T c, T d,
+                                                 T (&angle)[3]) noexcept {
+  const complex_parts<T> z1 = product_parts(a, b, c, -d), z3 = product_parts(a, b, c, d);
+#if defined(ORIENT_DETAIL_ATAN2_LANES)
+  if constexpr (std::is_same_v<T, float>) {
+    alignas(16) float lanes[4];
+    _mm_store_ps(lanes, atan2_lanes(_mm_setr_ps(my, z1.im, z3.im, 0.0f),
+                                    _mm_setr_ps(mx, z1.re, z3.re, 1.0f)));
+    angle[0] = lanes[0], angle[1] = lanes[1], angle[2] = lanes[2];
+    return;
+  }
+#endif
+  angle[0] = detail::atan2(my, mx), angle[1] = detail::atan2(z1.im, z1.re);
+  angle[2] = detail::atan2(z3.im, z3.re);
+}
 
 /// The extrinsic angles (a1 about I, then a2 about J, then a3 about K) of the unit q:
 /// Bernardes and Viollet, "Quaternion to Euler angles conversion: a direct, general and
@@ -347,7 +384,7 @@ constexpr bool split_at_lock = std::is_same_v<T, double>&& double_split_at_lock;
 /// tolerance<T>::gimbal), a3 = 0 and a1 carries the whole turn; with zero_first it is the
 /// other way round (what frame::object needs after the reversal). q need not be unit
 /// (every formula is scale-free) but |q|⁴ must not overflow. lanes = false keeps the
-/// scalar atan2 where float would take the SSE2 lanes below (for the tests).
+/// plain code where off_lock_first would take off_lock_angles (for the tests).
 template <int I, int J, int K, class T, bool lanes = true>
 ORIENT_DETAIL_ALWAYS_INLINE euler_solution<T> extrinsic_from_quat(const quat<T>& q,
                                                                   bool zero_first) noexcept {
@@ -362,33 +399,20 @@ ORIENT_DETAIL_ALWAYS_INLINE euler_solution<T> extrinsic_from_quat(const quat<T>&
   const T d = proper ? qk : qk - qi;
   const T p = a * a + b * b, r = c * c + d * d;
   const T tol = tolerance<T>::gimbal;
-#if defined(ORIENT_DETAIL_ATAN2_LANES)
-  if constexpr (lanes && std::is_same_v<T, float> && !ORIENT_DETAIL_CALL_FREE) {
-    // The three atan2 below on the lanes of one register, with the arguments they take
-    // off lock; at lock (and for NaN) the scalar code.
-    const __m128 y =
-        _mm_setr_ps(T(2) * detail::sqrt_nonneg(p * r), a * -d + b * c, a * d + b * c, 0.0f);
-    const __m128 x = _mm_setr_ps(p - r, a * c - b * -d, a * c - b * d, 1.0f);
-    alignas(16) float angle[4];
-    _mm_store_ps(angle, atan2_lanes(y, x));
+  // middle = 2 atan2(√r, √p) = atan2(2√(pr), p − r): one square root, accurate at 0 and π.
+  const T my = T(2) * detail::sqrt_nonneg(p * r), mx = p - r;
+  if constexpr (lanes && off_lock_first<T>) {
+    // The three atan2 with the arguments they take off lock, so that none waits for the
+    // lock test (and float's run together); at lock (and for NaN) the code below.
+    T angle[3];
+    off_lock_angles(my, mx, a, b, c, d, angle);
     if (angle[0] > tol && angle[0] < pi_v<T> - tol) {
       return {euler<T>(angle[1], proper ? angle[0] : angle[0] - half_pi_v<T>,
                        angle[2] * T(proper ? 1 : sign)),
               lock_state::none};
     }
   }
-#endif
-  if constexpr (lanes && split_at_lock<T>) {
-    // The same three atan2 with the arguments they take off lock, so that none waits for
-    // the lock test; at lock (and for NaN) the code below.
-    const T m = detail::atan2(T(2) * detail::sqrt_nonneg(p * r), p - r);
-    const T a1 = arg_product(a, b, c, -d), a3 = arg_product(a, b, c, d);
-    if (m > tol && m < pi_v<T> - tol)
-      return {euler<T>(a1, proper ? m : m - half_pi_v<T>, a3 * T(proper ? 1 : sign)),
-              lock_state::none};
-  }
-  // middle = 2 atan2(√r, √p) = atan2(2√(pr), p − r): one square root, accurate at 0 and π.
-  const T middle = detail::atan2(T(2) * detail::sqrt_nonneg(p * r), p - r);
+  const T middle = detail::atan2(my, mx);
   const bool low = middle <= tol, high = middle >= pi_v<T> - tol;
   // a1 = arg((a + ib)(c − id)), a3 = arg((a + ib)(c + id)); at lock one of the half
   // angles is undefined and the other is doubled: arg(z²).
