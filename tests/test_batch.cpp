@@ -183,11 +183,14 @@ TYPED_TEST_SUITE(Batch, orient_test::float_types);
 
 TYPED_TEST(Batch, ActivePathIsReported) {
   const batch_path p = orient::active_batch_path();
-  EXPECT_TRUE(p == batch_path::scalar || p == batch_path::avx2 || p == batch_path::avx512);
-#if defined(__AVX512F__) && (defined(__x86_64__) || defined(_M_X64))
-  EXPECT_EQ(p, batch_path::avx512);  // the build targets AVX-512: its kernels are compiled
+  // The CPU's answer, whatever this translation unit's -march: avx2 exactly when the CPU has
+  // AVX2 and FMA and the build has the kernels (x86-64, g++ or clang++, intrinsics allowed).
+#if ORIENT_DETAIL_BATCH_SIMD
+  __builtin_cpu_init();
+  const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  EXPECT_EQ(p, avx2 ? batch_path::avx2 : batch_path::scalar);
 #else
-  EXPECT_NE(p, batch_path::avx512);  // chosen only when the build targets it
+  EXPECT_EQ(p, batch_path::scalar);
 #endif
   EXPECT_STREQ(orient::batch_path_name(batch_path::avx512), "avx512");
   EXPECT_STREQ(orient::batch_path_name(batch_path::scalar), "scalar");

@@ -470,13 +470,9 @@ TYPED_TEST(Euler, NanInNanOut) {
 
 }  // namespace
 
-// Both ways of forming the float half-angle sines and cosines (the exact table reduction
-// with the product in double, the default of g++ with AVX-512, and the float polynomials,
-// the default elsewhere) in every build, all 12 sequences, against the same product in
-// long double: ordinary angles, huge ones (the table reduction is exact up to the largest
-// float, std::sin/cos beyond the polynomial range), ±0, and NaN and infinity giving NaN.
-// The table path holds 2 ε (measured 1.5 ε), the float polynomials 4 ε.
-template <bool exact_table>
+// The float half-angle sines and cosines (the polynomials within their range, std::sin/cos
+// beyond it), all 12 sequences, against the same product in long double: ordinary angles,
+// huge ones, ±0, and NaN and infinity giving NaN. 4 ε.
 long double float_to_quat_worst(const std::vector<float>& angles, long double tol) {
   orient_test::rng<float> r(87);
   long double worst = 0;
@@ -489,7 +485,7 @@ long double float_to_quat_worst(const std::vector<float>& angles, long double to
       const float a1 = pick(), a2 = pick(), a3 = pick();
       const long double err = detail::with_axes(a, [&](auto i, auto j, auto k) {
         constexpr int I = decltype(i)::value, J = decltype(j)::value, K = decltype(k)::value;
-        const quat<float> q = detail::extrinsic_to_quat<I, J, K, float, exact_table>(a1, a2, a3);
+        const quat<float> q = detail::extrinsic_to_quat<I, J, K, float>(a1, a2, a3);
         const quat<long double> ref = detail::extrinsic_to_quat<I, J, K, long double>(
             static_cast<long double>(a1), static_cast<long double>(a2),
             static_cast<long double>(a3));
@@ -503,7 +499,7 @@ long double float_to_quat_worst(const std::vector<float>& angles, long double to
     for (float bad : {std::numeric_limits<float>::quiet_NaN(), inf, -inf}) {
       detail::with_axes(a, [&](auto i, auto j, auto k) {
         constexpr int I = decltype(i)::value, J = decltype(j)::value, K = decltype(k)::value;
-        const quat<float> q = detail::extrinsic_to_quat<I, J, K, float, exact_table>(0.5f, bad, 1);
+        const quat<float> q = detail::extrinsic_to_quat<I, J, K, float>(0.5f, bad, 1);
         EXPECT_TRUE(std::isnan(q.w) && std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z));
       });
     }
@@ -511,7 +507,7 @@ long double float_to_quat_worst(const std::vector<float>& angles, long double to
   return worst;
 }
 
-TEST(EulerFloat, BothHalfAnglePathsAllSequences) {
+TEST(EulerFloat, HalfAnglesAllSequences) {
   const std::vector<float> angles = {0.0f,
                                      -0.0f,
                                      1e-30f,
@@ -527,121 +523,17 @@ TEST(EulerFloat, BothHalfAnglePathsAllSequences) {
                                      std::ldexp(16367173.0f, 73),
                                      std::numeric_limits<float>::max(),
                                      -std::numeric_limits<float>::max()};
-  const long double table = float_to_quat_worst<true>(angles, ulps<float>(2));
-  const long double poly = float_to_quat_worst<false>(angles, ulps<float>(4));
-  std::cout << "[measured] float euler -> quat, table path " << static_cast<double>(table)
-            << " rad, float polynomials " << static_cast<double>(poly) << " rad\n";
+  const long double poly = float_to_quat_worst(angles, ulps<float>(4));
+  std::cout << "[measured] float euler -> quat " << static_cast<double>(poly) << " rad\n";
 }
 
-#if defined(ORIENT_DETAIL_EULER_SIMD)
-// The SIMD lanes (builds with AVX2 and FMA) against the same product in long double, all
-// 12 sequences, float and double: random angles, ±0 and tiny ones, neighbours of multiples
-// of π, and angles up to the reduction's limit (|a/2| = 1e5). Beyond it, for infinity and
-// for NaN the lanes decline, and the public conversion's scalar code takes the angles.
-// Tolerance: float 2 ε (computed in double, rounded once per component), double 3 ε
-// (measured 2.7 ε; the scalar code's bound is 4 ε).
-template <class T>
-long double lanes_tol() {
-  return ulps<T>(std::is_same_v<T, float> ? 2 : 3);
-}
-template <class T>
-long double lanes_to_quat_worst() {
-  orient_test::rng<T> r(91);
-  const std::vector<T> angles = {T(0),    T(-0.0),  T(1e-30),    T(-3e-8),
-                                 pi_v<T>, -pi_v<T>, 2 * pi_v<T>, T(100.53),
-                                 T(-1e4), T(1.9e5), T(-2e5),     T(1.57079637)};
-  long double worst = 0;
-  for (axes a : all_axes) {
-    for (int n = 0; n < 4000; ++n) {
-      const auto pick = [&] {
-        return n % 2 == 0 ? angles[static_cast<std::size_t>(r.engine()() % angles.size())]
-                          : r.uniform(T(-7), T(7));
-      };
-      const T a1 = pick(), a2 = pick(), a3 = pick();
-      detail::with_axes(a, [&](auto i, auto j, auto k) {
-        constexpr int I = decltype(i)::value, J = decltype(j)::value, K = decltype(k)::value;
-        quat<T> q;
-        ASSERT_TRUE((detail::extrinsic_to_quat_simd<I, J, K>(a1, a2, a3, q)));
-        const quat<long double> ref = detail::extrinsic_to_quat<I, J, K, long double>(
-            static_cast<long double>(a1), static_cast<long double>(a2),
-            static_cast<long double>(a3));
-        const quat<long double> ql = quat<long double>::from_xyzw(q.x, q.y, q.z, q.w);
-        const long double err = 2 * std::fmin(norm(ql - ref), norm(ql + ref));
-        worst = std::fmax(worst, err);
-        EXPECT_LE(err, lanes_tol<T>())
-            << convention_name(a, frame::world) << ": " << a1 << " " << a2 << " " << a3;
-      });
-    }
-    const T inf = std::numeric_limits<T>::infinity();
-    for (T bad : {std::numeric_limits<T>::quiet_NaN(), inf, -inf, T(2.0001e5), T(-1e30)}) {
-      detail::with_axes(a, [&](auto i, auto j, auto k) {
-        constexpr int I = decltype(i)::value, J = decltype(j)::value, K = decltype(k)::value;
-        quat<T> q = quat<T>::identity();
-        EXPECT_FALSE((detail::extrinsic_to_quat_simd<I, J, K>(T(0.5), bad, T(1), q)));
-        EXPECT_FALSE((detail::extrinsic_to_quat_simd<I, J, K>(bad, T(0.5), T(1), q)));
-        EXPECT_FALSE((detail::extrinsic_to_quat_simd<I, J, K>(T(0.5), T(1), bad, q)));
-        EXPECT_EQ(q.w, T(1));  // untouched
-        // The public path: the scalar code's result.
-        const quat<T> s = detail::euler_to_quat<I, J, K>(T(0.5), bad, T(1));
-        if (std::isfinite(bad)) {
-          const quat<long double> ref = detail::extrinsic_to_quat<I, J, K, long double>(
-              0.5L, static_cast<long double>(bad), 1.0L);
-          const quat<long double> sl = quat<long double>::from_xyzw(s.x, s.y, s.z, s.w);
-          EXPECT_LE(2 * std::fmin(norm(sl - ref), norm(sl + ref)), to_quat_tol<T>()) << bad;
-        } else {
-          EXPECT_TRUE(std::isnan(s.x) && std::isnan(s.y) && std::isnan(s.z) && std::isnan(s.w));
-        }
-      });
-    }
-  }
-  return worst;
-}
-
-// The lanes' double sin and cos, within 0.7 ε of long double (absolute; measured 0.65 and
-// 0.63 ε, the rounding of the reduced argument included): random angles up to the
-// reduction's limit and the neighbours of multiples of π/2, where the reduced argument is
-// small.
-TEST(EulerLanes, SinCosWithinSevenTenthsOfEpsilon) {
-  orient_test::rng<double> r(92);
-  long double ws = 0, wc = 0;
-  const auto check = [&](double x) {
-    const detail::euler_lanes h = detail::sincos_lanes<double>(_mm256_set1_pd(x));
-    const long double xl = x;
-    ws = std::fmax(ws, std::fabs(_mm256_cvtsd_f64(h.s) - std::sin(xl)));
-    wc = std::fmax(wc, std::fabs(_mm256_cvtsd_f64(h.c) - std::cos(xl)));
-  };
-  for (int i = 0; i < 200000; ++i)
-    check(r.uniform(i % 2 == 0 ? -4.0 : -1e5, i % 2 == 0 ? 4.0 : 1e5));
-  for (int k = -2000; k <= 2000; ++k) {
-    const double x = k * 1.57079632679489661923;
-    for (double d : {-1e-9, 0.0, 1e-9}) check(std::nextafter(x, 0.0) + d);
-  }
-  const detail::euler_lanes zero =
-      detail::sincos_lanes<double>(_mm256_setr_pd(-0.0, 0.0, -0.0, 0.0));
-  EXPECT_EQ(_mm256_movemask_pd(zero.s), 0x5);  // sin(±0) = ±0
-  EXPECT_EQ(_mm256_movemask_pd(zero.c), 0x0);
-  const long double e = std::numeric_limits<double>::epsilon();
-  EXPECT_LE(ws, 0.7L * e);
-  EXPECT_LE(wc, 0.7L * e);
-  std::cout << "[measured] lanes sin " << static_cast<double>(ws / e) << " eps, cos "
-            << static_cast<double>(wc / e) << " eps\n";
-}
-
-TEST(EulerLanes, MatchLongDoubleAllSequences) {
-  const long double f = lanes_to_quat_worst<float>();
-  const long double d = lanes_to_quat_worst<double>();
-  std::cout << "[measured] euler -> quat on SIMD lanes: float "
-            << static_cast<double>(f / std::numeric_limits<float>::epsilon()) << " eps, double "
-            << static_cast<double>(d / std::numeric_limits<double>::epsilon()) << " eps\n";
-}
-#endif
 
 // Quaternion -> Euler by its fast paths (float: the three atan2 on SSE2 lanes; double:
 // the lock test after all three) against the plain code (extrinsic_from_quat's lanes =
 // false), all 12 sequences, both lock rules (zero_first, for frame::object): the same
-// angles to the bit and the same lock state; for float with FMA (where the compiler
-// contracts the lanes and the scalar code differently), where both give the same lock
-// state, angles within 16 ε. Random unit and non-unit quaternions, ones with zero, subnormal,
+// angles to the bit and the same lock state; with FMA contraction (where the compiler may
+// contract the two paths differently), where both give the same lock state, angles within
+// 16 ε. Random unit and non-unit quaternions, ones with zero, subnormal,
 // infinite or NaN components, and scans across both edges of the gimbal tolerance (middle angles at
 // the singular value ± (1 + k/64) tolerances).
 template <class T>
@@ -684,10 +576,10 @@ void from_quat_fast_path_matches() {
           const detail::euler_solution<T> scalar =
               detail::extrinsic_from_quat<I, J, K, T, false>(q, zero_first);
           const euler<T>&e = lanes.angles, &f = scalar.angles;
-          // With FMA the float lanes are contracted too (within 16 ε then, where both give
-          // the same lock state); double's scalar paths round alike in every build.
+          // With FMA contraction each inlined copy may be contracted its own way (within
+          // 16 ε then, where both give the same lock state).
 #if defined(__FMA__)
-          constexpr bool strict = std::is_same_v<T, double>;
+          constexpr bool strict = false;
 #else
           constexpr bool strict = true;
 #endif
@@ -718,7 +610,7 @@ TEST(EulerFastFromQuat, SameAnglesAsThePlainCode) {
   from_quat_fast_path_matches<double>();
 }
 
-#if defined(ORIENT_DETAIL_EULER_SSE2)
+#if ORIENT_DETAIL_SSE2_LANES
 // The SSE2 float lanes (x86-64 builds without AVX2 and FMA) run the scalar code's
 // operations in its order: without FMA its bits, signs of zeros included, wherever each
 // |a/2| is at most 8192 (where the scalar code takes the polynomials too); with FMA (which

@@ -84,7 +84,7 @@ TYPED_TEST(Trig, Atan2WholeDomain) {
             << " eps (relative)\n";
 }
 
-#if defined(ORIENT_DETAIL_ATAN2_LANES)
+#if ORIENT_DETAIL_SSE2_LANES
 // The SSE2 lanes of atan2 (to_euler's three at once): the scalar atan2's bits, signs of
 // zeros and NaN included, in builds without fused multiply-adds; with them (where the
 // scalar code's steps may be contracted), within the same 2 ε of long double. Every
@@ -187,97 +187,12 @@ TYPED_TEST(Trig, SinCosWholeDomain) {
             << " eps (absolute)\n";
 }
 
-// half_sincos_exact: sin(x/2), cos(x/2) in double for every float x (the table reduction),
-// within 1 ε of double absolute (measured 0.88 ε) against long double: random bit patterns
-// (every finite float), every power of two and its neighbours up to the largest float, the
-// floats nearest the multiples of π (where the reduction cancels) including the hardest one
-// of all, 16367173 · 2^73, subnormals, ±0, ±∞ and NaN.
-TEST(TrigHalfSinCos, WholeFloatDomain) {
-  using L = long double;
-  L worst = 0;
-  const auto check = [&](float x) {
-    const orient::detail::sin_cos<double> h = orient::detail::half_sincos_exact(x);
-    const L half = L(x) / 2;
-    const L e = std::fmax(std::fabs(L(h.s) - std::sin(half)), std::fabs(L(h.c) - std::cos(half))) /
-                std::numeric_limits<double>::epsilon();
-    worst = std::fmax(worst, e);
-    return e;
-  };
-  const L bound = 1.0L;
-  orient_test::rng<float> r(85);
-  for (int i = 0; i < 300000; ++i) {
-    const auto bits = static_cast<std::uint32_t>(r.engine()());
-    float x;
-    std::memcpy(&x, &bits, sizeof x);
-    if (!std::isfinite(x)) continue;
-    ASSERT_LE(check(x), bound) << std::hexfloat << x;
-  }
-  for (float x = std::numeric_limits<float>::denorm_min();
-       x < std::numeric_limits<float>::infinity(); x *= 2.0f)
-    for (float y : {x, std::nextafter(x, 0.0f), std::nextafter(x, 1e30f)})
-      for (float sy : {y, -y}) ASSERT_LE(check(sy), bound) << std::hexfloat << sy;
-  for (int k = -100000; k <= 100000; ++k) {
-    const float x = static_cast<float>(L(k) * 3.14159265358979323846264338327950288L);
-    for (float y : {x, std::nextafter(x, 1e30f), std::nextafter(x, -1e30f)})
-      ASSERT_LE(check(y), bound) << k;
-  }
-  for (int e = 0; e <= 104; ++e)  // multiples of π near every large exponent
-    for (int j = 1; j < 64; ++j) {
-      const float x = static_cast<float>(std::ldexp(L(j) * 3.14159265358979323846L, e));
-      for (float y : {x, std::nextafter(x, 1e30f), std::nextafter(x, -1e30f)})
-        ASSERT_LE(check(y), bound) << std::hexfloat << y;
-    }
-  for (float x : {std::ldexp(16367173.0f, 73), std::numeric_limits<float>::max(),
-                  -std::numeric_limits<float>::max(), std::numeric_limits<float>::min(),
-                  std::numeric_limits<float>::denorm_min(), 8192.0f, 1e30f, 1.5707964f})
-    ASSERT_LE(check(x), bound) << std::hexfloat << x;
-  const auto zero = orient::detail::half_sincos_exact(-0.0f);
-  EXPECT_TRUE(std::signbit(zero.s) && zero.s == 0.0);
-  EXPECT_EQ(zero.c, 1.0);
-  const auto tiny = orient::detail::half_sincos_exact(-std::numeric_limits<float>::denorm_min());
-  EXPECT_TRUE(tiny.s < 0.0 && tiny.c == 1.0);
-  for (float x : {std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
-                  std::numeric_limits<float>::quiet_NaN()}) {
-    const auto h = orient::detail::half_sincos_exact(x);
-    EXPECT_TRUE(std::isnan(h.s) && std::isnan(h.c)) << x;
-  }
-  std::cout << "[measured] half_sincos_exact worst error: " << static_cast<double>(worst)
-            << " eps of double (absolute)\n";
-}
-
-// sqrt_call_free (sqrt_nonneg on g++ with AVX-512): within 0.5 ε (float: computed in double and
-// rounded once, so std::sqrt to 1e-10 ulp; the bound allows 0.501) and 1 ε (double) relative, over
-// random bit patterns covering every exponent (subnormals included).
-template <class T>
-long double sqrt_bound() {
-  return std::is_same_v<T, float> ? 0.501L : 1.0L;
-}
-
-// sqrt_call_free for float and double (whether or not this build's sqrt_nonneg uses it),
-// std::sqrt for long double.
-template <class T>
-T sqrt_under_test(T x) {
-  if constexpr (orient::detail::has_trig_poly<T>) {
-    return orient::detail::sqrt_call_free(x);
-  } else {
-    return orient::detail::sqrt_nonneg(x);
-  }
-}
-
-TYPED_TEST(Trig, SqrtNonnegWholeDomain) {
+// sqrt_nonneg (the square-root instruction where platform.hpp allows it) is std::sqrt's
+// value for every non-negative x, over random bit patterns covering every exponent
+// (subnormals included), the powers of two and their neighbours, ±0, +∞ and NaN.
+TYPED_TEST(Trig, SqrtNonnegIsStdSqrt) {
   using T = TypeParam;
-  using L = long double;
-  L worst = 0;
-  const auto check = [&](T x) {
-    const L ref = std::sqrt(L(x));
-    const T got = sqrt_under_test(x);
-    const T used = orient::detail::sqrt_nonneg(x);  // one of the two, per build
-    EXPECT_TRUE(used == got || used == std::sqrt(x));
-    const L e = ref == 0 ? std::fabs(L(got))
-                         : std::fabs(L(got) - ref) / (ref * std::numeric_limits<T>::epsilon());
-    worst = std::fmax(worst, e);
-    return e;
-  };
+  const auto same = [](T a, T b) { return a == b || (std::isnan(a) && std::isnan(b)); };
   if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
     using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
     const U finite_end = sizeof(T) == 4 ? U(0x7f800000u) : U(0x7ff0000000000000u);
@@ -286,23 +201,22 @@ TYPED_TEST(Trig, SqrtNonnegWholeDomain) {
       const U bits = static_cast<U>(r.engine()()) % finite_end;  // every non-negative finite
       T x;
       std::memcpy(&x, &bits, sizeof x);
-      ASSERT_LE(check(x), sqrt_bound<T>()) << static_cast<double>(x);
+      ASSERT_TRUE(same(orient::detail::sqrt_nonneg(x), std::sqrt(x))) << static_cast<double>(x);
     }
   }
-  // Every power of two and its neighbours, and the ends of the range.
   for (T x = std::numeric_limits<T>::denorm_min(); x < std::numeric_limits<T>::infinity();
-       x *= T(2))
-    for (T y : {x, std::nextafter(x, T(0)), std::nextafter(x, T(1e30))})
-      ASSERT_LE(check(y), sqrt_bound<T>()) << static_cast<double>(y);
-  for (T x : {std::numeric_limits<T>::min(), std::numeric_limits<T>::max(), T(1), T(2), T(0.25)})
-    ASSERT_LE(check(x), sqrt_bound<T>()) << static_cast<double>(x);
-  EXPECT_EQ(sqrt_under_test(T(0)), T(0));
-  EXPECT_TRUE(std::signbit(sqrt_under_test(-T(0))));
-  EXPECT_EQ(sqrt_under_test(std::numeric_limits<T>::infinity()),
+       x *= T(2)) {
+    for (T y : {x, std::nextafter(x, T(0)), std::nextafter(x, T(1e30))}) {
+      ASSERT_TRUE(same(orient::detail::sqrt_nonneg(y), std::sqrt(y))) << static_cast<double>(y);
+    }
+  }
+  EXPECT_EQ(orient::detail::sqrt_nonneg(T(0)), T(0));
+  EXPECT_TRUE(std::signbit(orient::detail::sqrt_nonneg(-T(0))));
+  EXPECT_EQ(orient::detail::sqrt_nonneg(std::numeric_limits<T>::infinity()),
             std::numeric_limits<T>::infinity());
-  EXPECT_TRUE(std::isnan(sqrt_under_test(std::numeric_limits<T>::quiet_NaN())));
-  std::cout << "[measured] sqrt_call_free worst error: " << static_cast<double>(worst)
-            << " eps (relative)\n";
+  if (!ORIENT_DETAIL_FINITE_MATH) {
+    EXPECT_TRUE(std::isnan(orient::detail::sqrt_nonneg(std::numeric_limits<T>::quiet_NaN())));
+  }
 }
 
 /// The polynomials themselves (detail::trig_poly, coefficients as stored in T) against

@@ -13,10 +13,9 @@
 /// already have) and a structure-of-arrays one (vec3_soa, quat_soa: one array per component, the
 /// layout that SIMD lanes load directly and the faster of the two).
 ///
-/// Paths: a portable scalar loop; on x86-64 (g++ and clang++) an AVX2 + FMA kernel, 8 float
-/// or 4 double lanes, chosen at run time (__builtin_cpu_supports) when the build does not
-/// already target AVX2; and, when the build itself targets AVX-512 (__AVX512F__, e.g.
-/// -march=native on a CPU that has it), the same kernels on 16 float or 8 double lanes.
+/// Paths: a portable scalar loop, and on x86-64 (g++ and clang++, unless ORIENT_NO_INTRINSICS)
+/// an AVX2 + FMA kernel, 8 float or 4 double lanes, compiled with a target attribute and
+/// chosen at run time after asking the CPU, whatever the translation unit's -march.
 /// batch_path::scalar forces the portable loop, batch_path::avx2 the 256-bit kernels.
 /// Results of the paths differ only by rounding: rotate by FMA contraction, and the lanes of
 /// rotate(q, in, out, n) turn by to_mat3(q), the same linear map as q * v (a few ulps of |v|,
@@ -42,6 +41,7 @@
 
 #include "config.hpp"
 #include "convert.hpp"
+#include "detail/cpu.hpp"
 #include "detail/lanes.hpp"
 #include "euler.hpp"
 #include "interpolate.hpp"
@@ -50,9 +50,9 @@
 
 namespace orient {
 
-/// Which implementation a batch call uses. automatic = the fastest available: avx512 when
-/// the build targets AVX-512 (e.g. -march=native on a CPU that has it), else avx2 when the
-/// CPU has AVX2 + FMA (checked at run time), else scalar. A path that is not available
+/// Which implementation a batch call uses. automatic = the fastest available: avx2 when
+/// the CPU has AVX2 and FMA (asked once, at the first batch call), else scalar. avx512 is
+/// kept for source compatibility and takes the avx2 kernels. A path that is not available
 /// falls back to the next one down (avx512 -> avx2 -> scalar).
 enum class batch_path { automatic, scalar, avx2, avx512 };
 
@@ -70,23 +70,10 @@ inline const char* batch_path_name(batch_path p) noexcept {
   }
 }
 
-/// The path batch_path::automatic resolves to on this machine (scalar, avx2 or avx512).
+/// The path batch_path::automatic resolves to on this machine (scalar or avx2): the CPU's
+/// answer, the same in every translation unit.
 inline batch_path active_batch_path() noexcept {
-#if ORIENT_DETAIL_HAS_AVX512_PATH
-  return batch_path::avx512;
-#elif ORIENT_DETAIL_HAS_AVX2_PATH
-#if defined(__AVX2__) && defined(__FMA__)
-  return batch_path::avx2;
-#else
-  static const bool ok = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  }();
-  return ok ? batch_path::avx2 : batch_path::scalar;
-#endif
-#else
-  return batch_path::scalar;
-#endif
+  return detail::cpu_has_avx2_fma() ? batch_path::avx2 : batch_path::scalar;
 }
 
 /// Structure-of-arrays 3-vectors: x[i], y[i], z[i] is element i.
@@ -215,7 +202,7 @@ void rotate1_scalar(const quat<T>& q, const T* x, const T* y, const T* z, T* ox,
   }
 }
 
-#if ORIENT_DETAIL_HAS_AVX2_PATH
+#if ORIENT_DETAIL_BATCH_SIMD
 // ---------------------------------------------------------------------------------------
 // AVX2 + FMA kernels on the lanes of detail/lanes.hpp. Every function that touches them
 // carries the target attribute, so the rest of the program is compiled for the baseline
@@ -225,7 +212,7 @@ void rotate1_scalar(const quat<T>& q, const T* x, const T* y, const T* z, T* ox,
 /// q * v on lanes: quat.hpp's v + 2w(u×v) + 2u×(u×v) as v + 2 (w t + u × t) with
 /// t = u × v, fused: 18 operations (the doubling folded into the last multiply-add).
 template <class V>
-ORIENT_DETAIL_AVX2 inline v3<V> rotate_lanes(const v4<V>& q, const v3<V>& v) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline v3<V> rotate_lanes(const v4<V>& q, const v3<V>& v) noexcept {
   const V tx = fms(q.y, v.z, q.z * v.y), ty = fms(q.z, v.x, q.x * v.z),
           tz = fms(q.x, v.y, q.y * v.x);
   const V two = splat(typename V::scalar(2), V{});
@@ -237,7 +224,7 @@ ORIENT_DETAIL_AVX2 inline v3<V> rotate_lanes(const v4<V>& q, const v3<V>& v) noe
 /// dot(a, b) without FMA (each product rounded on its own, as plain scalar code does), so
 /// that an exactly orthogonal pair gives d = 0 and keeps b, as slerp and slerp_fast do.
 template <class V>
-ORIENT_DETAIL_AVX2 inline V dot_unfused(const v4<V>& a, const v4<V>& b) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline V dot_unfused(const v4<V>& a, const v4<V>& b) noexcept {
   return ((rounded(a.x * b.x) + rounded(a.y * b.y)) + rounded(a.z * b.z)) + rounded(a.w * b.w);
 }
 
@@ -250,7 +237,7 @@ struct slerp_angle {
   V theta_over_sin;  // θ / sin θ
 };
 template <class T, class V>
-ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE slerp_angle<V> slerp_angle_lanes(
+ORIENT_DETAIL_TARGET_AVX2 ORIENT_DETAIL_ALWAYS_INLINE slerp_angle<V> slerp_angle_lanes(
     const v4<V>& a, const v4<V>& b0) noexcept {
   const V m = sign_mask_if_negative(dot_unfused(a, b0));
   const v4<V> b{flip(b0.x, m), flip(b0.y, m), flip(b0.z, m), flip(b0.w, m)};
@@ -270,7 +257,7 @@ ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE slerp_angle<V> slerp_angle_lanes(
   return {m, theta, theta_over_sin};
 }
 template <class T, class V>
-ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE v4<V> slerp_weights_lanes(const v4<V>& a,
+ORIENT_DETAIL_TARGET_AVX2 ORIENT_DETAIL_ALWAYS_INLINE v4<V> slerp_weights_lanes(const v4<V>& a,
                                                                          const v4<V>& b0,
                                                                          const slerp_angle<V>& g,
                                                                          V t) noexcept {
@@ -288,7 +275,7 @@ ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE v4<V> slerp_weights_lanes(const v
 }
 /// slerp_one on lanes, for t in [0, 1] in every lane (the caller checks).
 template <class T, class V>
-ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE v4<V> slerp_lanes(const v4<V>& a, const v4<V>& b0,
+ORIENT_DETAIL_TARGET_AVX2 ORIENT_DETAIL_ALWAYS_INLINE v4<V> slerp_lanes(const v4<V>& a, const v4<V>& b0,
                                                                  V t) noexcept {
   return slerp_weights_lanes<T>(a, b0, slerp_angle_lanes<T>(a, b0), t);
 }
@@ -297,7 +284,7 @@ ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE v4<V> slerp_lanes(const v4<V>& a,
 /// (g++ -O2 does not unroll the equivalent loop over a pointer, which then reloads and
 /// broadcasts a coefficient per step).
 template <int I, class T, class V>
-ORIENT_DETAIL_AVX2 inline V horner_steps(const T* c, V x, V r) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline V horner_steps(const T* c, V x, V r) noexcept {
   if constexpr (I < 0) {
     return r;
   } else {
@@ -307,7 +294,7 @@ ORIENT_DETAIL_AVX2 inline V horner_steps(const T* c, V x, V r) noexcept {
 /// c[0] + c[1]x + ... + c[N−1]x^(N−1) on lanes (Horner: the lanes are independent, so
 /// the short chains of Estrin's form buy nothing here and cost multiplies).
 template <int N, class T, class V>
-ORIENT_DETAIL_AVX2 inline V horner_n(const T* c, V x) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline V horner_n(const T* c, V x) noexcept {
   return horner_steps<N - 2>(c, x, splat(c[N - 1], V{}));
 }
 
@@ -317,7 +304,7 @@ ORIENT_DETAIL_AVX2 inline V horner_n(const T* c, V x) noexcept {
 /// |a q0 + b q1'|²), evaluated by Horner's rule with FMA instead of Estrin's form, so the
 /// results differ from slerp_fast's by rounding only.
 template <class T, class V>
-ORIENT_DETAIL_AVX2 inline v4<V> slerp_fast_lanes(const v4<V>& a, const v4<V>& b, V t) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline v4<V> slerp_fast_lanes(const v4<V>& a, const v4<V>& b, V t) noexcept {
   using K = detail::slerp_fast_table<T>;
   const K& k = detail::slerp_fast_coeffs<T>;
   const V d = dot_unfused(a, b);
@@ -343,14 +330,14 @@ struct lane_kernel;
 template <>
 struct lane_kernel<accurate_kernel> {
   template <class T, class V>
-  ORIENT_DETAIL_AVX2 static v4<V> lanes(const v4<V>& a, const v4<V>& b, V t) noexcept {
+  ORIENT_DETAIL_TARGET_AVX2 static v4<V> lanes(const v4<V>& a, const v4<V>& b, V t) noexcept {
     return slerp_lanes<T>(a, b, t);
   }
 };
 template <>
 struct lane_kernel<fast_kernel> {
   template <class T, class V>
-  ORIENT_DETAIL_AVX2 static v4<V> lanes(const v4<V>& a, const v4<V>& b, V t) noexcept {
+  ORIENT_DETAIL_TARGET_AVX2 static v4<V> lanes(const v4<V>& a, const v4<V>& b, V t) noexcept {
     return slerp_fast_lanes<T>(a, b, t);
   }
 };
@@ -375,7 +362,7 @@ inline S* scalars(void* p, std::size_t i) noexcept {
 
 /// 8 float vec3 (24 floats, three registers) to lanes: blends put each component at its own
 /// lane, one cross-lane permute puts the lanes in order.
-ORIENT_DETAIL_AVX2 inline v3<f32x8> deinterleave3(__m256 a, __m256 b, __m256 c) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline v3<f32x8> deinterleave3(__m256 a, __m256 b, __m256 c) noexcept {
   const __m256 qx = _mm256_blend_ps(_mm256_blend_ps(a, b, 0x92), c, 0x24);
   const __m256 qy = _mm256_blend_ps(_mm256_blend_ps(a, b, 0x24), c, 0x49);
   const __m256 qz = _mm256_blend_ps(_mm256_blend_ps(a, b, 0x49), c, 0x92);
@@ -383,11 +370,11 @@ ORIENT_DETAIL_AVX2 inline v3<f32x8> deinterleave3(__m256 a, __m256 b, __m256 c) 
           {_mm256_permutevar8x32_ps(qy, _mm256_setr_epi32(1, 4, 7, 2, 5, 0, 3, 6))},
           {_mm256_permutevar8x32_ps(qz, _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7))}};
 }
-ORIENT_DETAIL_AVX2 inline v3<f32x8> load_aos(const vec3<float>* p, f32x8) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline v3<f32x8> load_aos(const vec3<float>* p, f32x8) noexcept {
   return deinterleave3(_mm256_loadu_ps(scalars<float>(p, 0)), _mm256_loadu_ps(scalars<float>(p, 8)),
                        _mm256_loadu_ps(scalars<float>(p, 16)));
 }
-ORIENT_DETAIL_AVX2 inline void store_aos(vec3<float>* p, const v3<f32x8>& v) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline void store_aos(vec3<float>* p, const v3<f32x8>& v) noexcept {
   const __m256 qx = _mm256_permutevar8x32_ps(v.x.v, _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5));
   const __m256 qy = _mm256_permutevar8x32_ps(v.y.v, _mm256_setr_epi32(5, 0, 3, 6, 1, 4, 7, 2));
   const __m256 qz = _mm256_permutevar8x32_ps(v.z.v, _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7));
@@ -396,7 +383,7 @@ ORIENT_DETAIL_AVX2 inline void store_aos(vec3<float>* p, const v3<f32x8>& v) noe
   _mm256_storeu_ps(scalars<float>(p, 16), _mm256_blend_ps(_mm256_blend_ps(qx, qy, 0x49), qz, 0x92));
 }
 /// 4 double vec3 (12 doubles, three registers) to lanes.
-ORIENT_DETAIL_AVX2 inline v3<f64x4> deinterleave3(__m256d a, __m256d b, __m256d c) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline v3<f64x4> deinterleave3(__m256d a, __m256d b, __m256d c) noexcept {
   const __m256d qx = _mm256_blend_pd(_mm256_blend_pd(a, c, 0x2), b, 0x4);  // a0 c1 b2 a3
   const __m256d qy = _mm256_blend_pd(_mm256_blend_pd(b, a, 0x2), c, 0x4);  // b0 a1 c2 b3
   const __m256d qz = _mm256_blend_pd(_mm256_blend_pd(c, a, 0x4), b, 0x2);  // c0 b1 a2 c3
@@ -404,12 +391,12 @@ ORIENT_DETAIL_AVX2 inline v3<f64x4> deinterleave3(__m256d a, __m256d b, __m256d 
           {_mm256_permute4x64_pd(qy, _MM_SHUFFLE(2, 3, 0, 1))},
           {_mm256_permute4x64_pd(qz, _MM_SHUFFLE(3, 0, 1, 2))}};
 }
-ORIENT_DETAIL_AVX2 inline v3<f64x4> load_aos(const vec3<double>* p, f64x4) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline v3<f64x4> load_aos(const vec3<double>* p, f64x4) noexcept {
   return deinterleave3(_mm256_loadu_pd(scalars<double>(p, 0)),
                        _mm256_loadu_pd(scalars<double>(p, 4)),
                        _mm256_loadu_pd(scalars<double>(p, 8)));
 }
-ORIENT_DETAIL_AVX2 inline void store_aos(vec3<double>* p, const v3<f64x4>& v) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline void store_aos(vec3<double>* p, const v3<f64x4>& v) noexcept {
   const __m256d qx = _mm256_permute4x64_pd(v.x.v, _MM_SHUFFLE(1, 2, 3, 0));
   const __m256d qy = _mm256_permute4x64_pd(v.y.v, _MM_SHUFFLE(2, 3, 0, 1));
   const __m256d qz = _mm256_permute4x64_pd(v.z.v, _MM_SHUFFLE(3, 0, 1, 2));
@@ -418,7 +405,7 @@ ORIENT_DETAIL_AVX2 inline void store_aos(vec3<double>* p, const v3<f64x4>& v) no
   _mm256_storeu_pd(scalars<double>(p, 8), _mm256_blend_pd(_mm256_blend_pd(qz, qx, 0x2), qy, 0x4));
 }
 /// 8 float quaternions to lanes: a 4 x 4 transpose in each 128-bit half.
-ORIENT_DETAIL_AVX2 inline v4<f32x8> load_aos(const quat<float>* p, f32x8) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline v4<f32x8> load_aos(const quat<float>* p, f32x8) noexcept {
   const __m256 m0 = _mm256_loadu2_m128(scalars<float>(p, 16), scalars<float>(p, 0));
   const __m256 m1 = _mm256_loadu2_m128(scalars<float>(p, 20), scalars<float>(p, 4));
   const __m256 m2 = _mm256_loadu2_m128(scalars<float>(p, 24), scalars<float>(p, 8));
@@ -430,7 +417,7 @@ ORIENT_DETAIL_AVX2 inline v4<f32x8> load_aos(const quat<float>* p, f32x8) noexce
           {_mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0))},
           {_mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2))}};
 }
-ORIENT_DETAIL_AVX2 inline void store_aos(quat<float>* p, const v4<f32x8>& q) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline void store_aos(quat<float>* p, const v4<f32x8>& q) noexcept {
   const __m256 t0 = _mm256_unpacklo_ps(q.x.v, q.y.v), t1 = _mm256_unpackhi_ps(q.x.v, q.y.v);
   const __m256 t2 = _mm256_unpacklo_ps(q.z.v, q.w.v), t3 = _mm256_unpackhi_ps(q.z.v, q.w.v);
   const __m256 m0 = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
@@ -443,7 +430,7 @@ ORIENT_DETAIL_AVX2 inline void store_aos(quat<float>* p, const v4<f32x8>& q) noe
   _mm256_storeu2_m128(scalars<float>(p, 28), scalars<float>(p, 12), m3);
 }
 /// 4 double quaternions to lanes: a 4 x 4 transpose.
-ORIENT_DETAIL_AVX2 inline v4<f64x4> load_aos(const quat<double>* p, f64x4) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline v4<f64x4> load_aos(const quat<double>* p, f64x4) noexcept {
   const __m256d q0 = _mm256_loadu_pd(scalars<double>(p, 0)),
                 q1 = _mm256_loadu_pd(scalars<double>(p, 4)),
                 q2 = _mm256_loadu_pd(scalars<double>(p, 8)),
@@ -456,7 +443,7 @@ ORIENT_DETAIL_AVX2 inline v4<f64x4> load_aos(const quat<double>* p, f64x4) noexc
           {_mm256_permute2f128_pd(t0, t2, 0x31)},
           {_mm256_permute2f128_pd(t1, t3, 0x31)}};
 }
-ORIENT_DETAIL_AVX2 inline void store_aos(quat<double>* p, const v4<f64x4>& q) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline void store_aos(quat<double>* p, const v4<f64x4>& q) noexcept {
   const __m256d t0 = _mm256_permute2f128_pd(q.x.v, q.z.v, 0x20),
                 t2 = _mm256_permute2f128_pd(q.x.v, q.z.v, 0x31);
   const __m256d t1 = _mm256_permute2f128_pd(q.y.v, q.w.v, 0x20),
@@ -473,11 +460,11 @@ struct m3 {
   v3<V> c[3];
 };
 template <class V, class T>
-ORIENT_DETAIL_AVX2 inline v3<V> splat_vec3(const vec3<T>& v) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline v3<V> splat_vec3(const vec3<T>& v) noexcept {
   return {splat(v.x, V{}), splat(v.y, V{}), splat(v.z, V{})};
 }
 template <class V, class T>
-ORIENT_DETAIL_AVX2 inline m3<V> splat_mat(const mat3<T>& m) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline m3<V> splat_mat(const mat3<T>& m) noexcept {
   return {{splat_vec3<V>(m.c[0]), splat_vec3<V>(m.c[1]), splat_vec3<V>(m.c[2])}};
 }
 /// m * v on lanes, column 0 first as mat3's operator*: 3 products and 6 multiply-adds.
@@ -485,7 +472,7 @@ ORIENT_DETAIL_AVX2 inline m3<V> splat_mat(const mat3<T>& m) noexcept {
 /// where rotate_lanes takes 18, the same rotation (v + 2w(u×v) + 2u×(u×v) is the matrix
 /// I + 2w[u]× + 2(uuᵀ − |u|²I) = to_mat3(q), for any q), rounded differently.
 template <class V>
-ORIENT_DETAIL_AVX2 inline v3<V> mul_lanes(const m3<V>& m, const v3<V>& v) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline v3<V> mul_lanes(const m3<V>& m, const v3<V>& v) noexcept {
   return {fma(m.c[2].x, v.z, fma(m.c[1].x, v.y, m.c[0].x * v.x)),
           fma(m.c[2].y, v.z, fma(m.c[1].y, v.y, m.c[0].y * v.x)),
           fma(m.c[2].z, v.z, fma(m.c[1].z, v.y, m.c[0].z * v.x))};
@@ -498,365 +485,23 @@ struct aos_rotation {
   m3<V> m;
 };
 template <class V, class T>
-ORIENT_DETAIL_AVX2 inline aos_rotation<V> make_aos_rotation(const mat3<T>& m, V) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline aos_rotation<V> make_aos_rotation(const mat3<T>& m, V) noexcept {
   return {splat_mat<V>(m)};
 }
 template <class V, class T>
-ORIENT_DETAIL_AVX2 inline void rotate_aos_block(const aos_rotation<V>& r, const vec3<T>* in,
+ORIENT_DETAIL_TARGET_AVX2 inline void rotate_aos_block(const aos_rotation<V>& r, const vec3<T>* in,
                                                 vec3<T>* out) noexcept {
   store_aos(out, mul_lanes(r.m, load_aos(in, V{})));
 }
 
-#if ORIENT_DETAIL_HAS_AVX512_PATH
-// ---------------------------------------------------------------------------------------
-// AVX-512F lanes: 16 float or 8 double. Compiled only when the build itself targets
-// AVX-512 (-march with __AVX512F__), so they need no target attribute and no CPU check.
-// The same lane functions as above (rotate_lanes, slerp_lanes, slerp_fast_lanes) run on
-// them; only the loads, stores and lane operations differ.
-// ---------------------------------------------------------------------------------------
-struct f32x16 {
-  __m512 v;
-  using scalar = float;
-  static constexpr std::size_t n = 16;
-};
-struct f64x8 {
-  __m512d v;
-  using scalar = double;
-  static constexpr std::size_t n = 8;
-};
-
-inline f32x16 splat(float a, f32x16) noexcept { return {_mm512_set1_ps(a)}; }
-inline f32x16 load(const float* p, f32x16) noexcept { return {_mm512_loadu_ps(p)}; }
-inline void store(float* p, f32x16 a) noexcept { _mm512_storeu_ps(p, a.v); }
-inline f32x16 operator+(f32x16 a, f32x16 b) noexcept { return {_mm512_add_ps(a.v, b.v)}; }
-inline f32x16 operator-(f32x16 a, f32x16 b) noexcept { return {_mm512_sub_ps(a.v, b.v)}; }
-inline f32x16 operator*(f32x16 a, f32x16 b) noexcept { return {_mm512_mul_ps(a.v, b.v)}; }
-inline f32x16 operator/(f32x16 a, f32x16 b) noexcept { return {_mm512_div_ps(a.v, b.v)}; }
-inline f32x16 fma(f32x16 a, f32x16 b, f32x16 c) noexcept {
-  return {_mm512_fmadd_ps(a.v, b.v, c.v)};
-}
-inline f32x16 fms(f32x16 a, f32x16 b, f32x16 c) noexcept {
-  return {_mm512_fmsub_ps(a.v, b.v, c.v)};
-}
-// sqrt with an all-ones zeroing mask: the same instruction as _mm512_sqrt_ps, whose
-// _mm512_undefined_ps() g++ 12 reports as used uninitialized (-Wuninitialized) at -O3.
-inline f32x16 sqrt(f32x16 a) noexcept { return {_mm512_maskz_sqrt_ps(0xffff, a.v)}; }
-inline f32x16 sign_mask_if_negative(f32x16 d) noexcept {
-  return {_mm512_maskz_mov_ps(_mm512_cmp_ps_mask(d.v, _mm512_setzero_ps(), _CMP_LT_OQ),
-                              _mm512_set1_ps(-0.0f))};
-}
-inline f32x16 flip(f32x16 a, f32x16 mask) noexcept {
-  return {
-      _mm512_castsi512_ps(_mm512_xor_si512(_mm512_castps_si512(a.v), _mm512_castps_si512(mask.v)))};
-}
-inline f32x16 select_gt(f32x16 a, f32x16 b, f32x16 x, f32x16 y) noexcept {
-  return {_mm512_mask_blend_ps(_mm512_cmp_ps_mask(a.v, b.v, _CMP_GT_OQ), y.v, x.v)};
-}
-inline f32x16 select_ge(f32x16 a, f32x16 b, f32x16 x, f32x16 y) noexcept {
-  return {_mm512_mask_blend_ps(_mm512_cmp_ps_mask(a.v, b.v, _CMP_GE_OQ), y.v, x.v)};
-}
-inline f32x16 select_eq(f32x16 a, f32x16 b, f32x16 x, f32x16 y) noexcept {
-  return {_mm512_mask_blend_ps(_mm512_cmp_ps_mask(a.v, b.v, _CMP_EQ_OQ), y.v, x.v)};
-}
-inline bool all_unit_interval(f32x16 t) noexcept {
-  return (_mm512_cmp_ps_mask(t.v, _mm512_setzero_ps(), _CMP_GE_OQ) &
-          _mm512_cmp_ps_mask(t.v, _mm512_set1_ps(1.0f), _CMP_LE_OQ)) == 0xffff;
-}
-inline f32x16 rounded(f32x16 a) noexcept {
-  __asm__("" : "+v"(a.v));
-  return a;
-}
-
-inline f64x8 splat(double a, f64x8) noexcept { return {_mm512_set1_pd(a)}; }
-inline f64x8 load(const double* p, f64x8) noexcept { return {_mm512_loadu_pd(p)}; }
-inline void store(double* p, f64x8 a) noexcept { _mm512_storeu_pd(p, a.v); }
-inline f64x8 operator+(f64x8 a, f64x8 b) noexcept { return {_mm512_add_pd(a.v, b.v)}; }
-inline f64x8 operator-(f64x8 a, f64x8 b) noexcept { return {_mm512_sub_pd(a.v, b.v)}; }
-inline f64x8 operator*(f64x8 a, f64x8 b) noexcept { return {_mm512_mul_pd(a.v, b.v)}; }
-inline f64x8 operator/(f64x8 a, f64x8 b) noexcept { return {_mm512_div_pd(a.v, b.v)}; }
-inline f64x8 fma(f64x8 a, f64x8 b, f64x8 c) noexcept { return {_mm512_fmadd_pd(a.v, b.v, c.v)}; }
-inline f64x8 fms(f64x8 a, f64x8 b, f64x8 c) noexcept { return {_mm512_fmsub_pd(a.v, b.v, c.v)}; }
-inline f64x8 sqrt(f64x8 a) noexcept { return {_mm512_maskz_sqrt_pd(0xff, a.v)}; }
-inline f64x8 sign_mask_if_negative(f64x8 d) noexcept {
-  return {_mm512_maskz_mov_pd(_mm512_cmp_pd_mask(d.v, _mm512_setzero_pd(), _CMP_LT_OQ),
-                              _mm512_set1_pd(-0.0))};
-}
-inline f64x8 flip(f64x8 a, f64x8 mask) noexcept {
-  return {
-      _mm512_castsi512_pd(_mm512_xor_si512(_mm512_castpd_si512(a.v), _mm512_castpd_si512(mask.v)))};
-}
-inline f64x8 select_gt(f64x8 a, f64x8 b, f64x8 x, f64x8 y) noexcept {
-  return {_mm512_mask_blend_pd(_mm512_cmp_pd_mask(a.v, b.v, _CMP_GT_OQ), y.v, x.v)};
-}
-inline f64x8 select_ge(f64x8 a, f64x8 b, f64x8 x, f64x8 y) noexcept {
-  return {_mm512_mask_blend_pd(_mm512_cmp_pd_mask(a.v, b.v, _CMP_GE_OQ), y.v, x.v)};
-}
-inline f64x8 select_eq(f64x8 a, f64x8 b, f64x8 x, f64x8 y) noexcept {
-  return {_mm512_mask_blend_pd(_mm512_cmp_pd_mask(a.v, b.v, _CMP_EQ_OQ), y.v, x.v)};
-}
-inline bool all_unit_interval(f64x8 t) noexcept {
-  return (_mm512_cmp_pd_mask(t.v, _mm512_setzero_pd(), _CMP_GE_OQ) &
-          _mm512_cmp_pd_mask(t.v, _mm512_set1_pd(1.0), _CMP_LE_OQ)) == 0xff;
-}
-inline f64x8 rounded(f64x8 a) noexcept {
-  __asm__("" : "+v"(a.v));
-  return a;
-}
-
-/// Two-source permutes with constant indices (vpermt2ps / vpermt2pd).
-template <class I>
-inline __m512i indices(const I (&i)[sizeof(__m512i) / sizeof(I)]) noexcept {
-  return _mm512_loadu_si512(static_cast<const void*>(i));
-}
-inline __m512 permute2(__m512 a, const std::int32_t (&i)[16], __m512 b) noexcept {
-  return _mm512_permutex2var_ps(a, indices(i), b);
-}
-inline __m512d permute2(__m512d a, const std::int64_t (&i)[8], __m512d b) noexcept {
-  return _mm512_permutex2var_pd(a, indices(i), b);
-}
-
-/// One-source permutes with constant indices (vpermps / vpermpd; all-ones zeroing mask,
-/// as for sqrt above).
-inline __m512 permute1(__m512 a, const std::int32_t (&i)[16]) noexcept {
-  return _mm512_maskz_permutexvar_ps(0xffff, indices(i), a);
-}
-inline __m512d permute1(__m512d a, const std::int64_t (&i)[8]) noexcept {
-  return _mm512_maskz_permutexvar_pd(0xff, indices(i), a);
-}
-
-/// 16 float vec3 (three 512-bit loads) to lanes, as the 8-lane version: 3k mod 16 meets
-/// every lane once, so two masked blends put each component at its own lane and one
-/// permute puts the lanes in order (measured faster than two two-source permutes).
-inline v3<f32x16> deinterleave3(__m512 a, __m512 b, __m512 c) noexcept {
-  static constexpr std::int32_t ix[16] = {0, 3, 6, 9, 12, 15, 2, 5, 8, 11, 14, 1, 4, 7, 10, 13},
-                                iy[16] = {1, 4, 7, 10, 13, 0, 3, 6, 9, 12, 15, 2, 5, 8, 11, 14},
-                                iz[16] = {2, 5, 8, 11, 14, 1, 4, 7, 10, 13, 0, 3, 6, 9, 12, 15};
-  return {{permute1(_mm512_mask_blend_ps(0x2492, _mm512_mask_blend_ps(0x4924, a, b), c), ix)},
-          {permute1(_mm512_mask_blend_ps(0x4924, _mm512_mask_blend_ps(0x9249, a, b), c), iy)},
-          {permute1(_mm512_mask_blend_ps(0x9249, _mm512_mask_blend_ps(0x2492, a, b), c), iz)}};
-}
-inline v3<f32x16> load_aos(const vec3<float>* p, f32x16) noexcept {
-  return deinterleave3(_mm512_loadu_ps(scalars<float>(p, 0)),
-                       _mm512_loadu_ps(scalars<float>(p, 16)),
-                       _mm512_loadu_ps(scalars<float>(p, 32)));
-}
-inline void store_aos(vec3<float>* p, const v3<f32x16>& v) noexcept {
-  static constexpr std::int32_t ix[16] = {0, 11, 6, 1, 12, 7, 2, 13, 8, 3, 14, 9, 4, 15, 10, 5},
-                                iy[16] = {5, 0, 11, 6, 1, 12, 7, 2, 13, 8, 3, 14, 9, 4, 15, 10},
-                                iz[16] = {10, 5, 0, 11, 6, 1, 12, 7, 2, 13, 8, 3, 14, 9, 4, 15};
-  const __m512 x = permute1(v.x.v, ix), y = permute1(v.y.v, iy), z = permute1(v.z.v, iz);
-  _mm512_storeu_ps(scalars<float>(p, 0),
-                   _mm512_mask_blend_ps(0x4924, _mm512_mask_blend_ps(0x2492, x, y), z));
-  _mm512_storeu_ps(scalars<float>(p, 16),
-                   _mm512_mask_blend_ps(0x2492, _mm512_mask_blend_ps(0x9249, x, y), z));
-  _mm512_storeu_ps(scalars<float>(p, 32),
-                   _mm512_mask_blend_ps(0x9249, _mm512_mask_blend_ps(0x4924, x, y), z));
-}
-/// 8 double vec3 (three 512-bit loads) to lanes, the same way.
-inline v3<f64x8> deinterleave3(__m512d a, __m512d b, __m512d c) noexcept {
-  static constexpr std::int64_t ix[8] = {0, 3, 6, 1, 4, 7, 2, 5}, iy[8] = {1, 4, 7, 2, 5, 0, 3, 6},
-                                iz[8] = {2, 5, 0, 3, 6, 1, 4, 7};
-  return {{permute1(_mm512_mask_blend_pd(0x24, _mm512_mask_blend_pd(0x92, a, b), c), ix)},
-          {permute1(_mm512_mask_blend_pd(0x49, _mm512_mask_blend_pd(0x24, a, b), c), iy)},
-          {permute1(_mm512_mask_blend_pd(0x92, _mm512_mask_blend_pd(0x49, a, b), c), iz)}};
-}
-inline v3<f64x8> load_aos(const vec3<double>* p, f64x8) noexcept {
-  return deinterleave3(_mm512_loadu_pd(scalars<double>(p, 0)),
-                       _mm512_loadu_pd(scalars<double>(p, 8)),
-                       _mm512_loadu_pd(scalars<double>(p, 16)));
-}
-inline void store_aos(vec3<double>* p, const v3<f64x8>& v) noexcept {
-  static constexpr std::int64_t ix[8] = {0, 3, 6, 1, 4, 7, 2, 5}, iy[8] = {5, 0, 3, 6, 1, 4, 7, 2},
-                                iz[8] = {2, 5, 0, 3, 6, 1, 4, 7};
-  const __m512d x = permute1(v.x.v, ix), y = permute1(v.y.v, iy), z = permute1(v.z.v, iz);
-  _mm512_storeu_pd(scalars<double>(p, 0),
-                   _mm512_mask_blend_pd(0x24, _mm512_mask_blend_pd(0x92, x, y), z));
-  _mm512_storeu_pd(scalars<double>(p, 8),
-                   _mm512_mask_blend_pd(0x49, _mm512_mask_blend_pd(0x24, x, y), z));
-  _mm512_storeu_pd(scalars<double>(p, 16),
-                   _mm512_mask_blend_pd(0x92, _mm512_mask_blend_pd(0x49, x, y), z));
-}
-/// 16 float quaternions (four 512-bit loads) to lanes: x and y of quaternions 0-7 into one
-/// register, z and w into another (likewise 8-15), then the halves joined: 8 permutes.
-inline v4<f32x16> load_aos(const quat<float>* p, f32x16) noexcept {
-  static constexpr std::int32_t xy[16] = {0, 4, 8, 12, 16, 20, 24, 28, 1, 5, 9, 13, 17, 21, 25, 29},
-                                zw[16] = {2, 6, 10, 14, 18, 22, 26, 30,
-                                          3, 7, 11, 15, 19, 23, 27, 31},
-                                lo[16] = {0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23},
-                                hi[16] = {8,  9,  10, 11, 12, 13, 14, 15,
-                                          24, 25, 26, 27, 28, 29, 30, 31};
-  const __m512 m0 = _mm512_loadu_ps(scalars<float>(p, 0)),
-               m1 = _mm512_loadu_ps(scalars<float>(p, 16)),
-               m2 = _mm512_loadu_ps(scalars<float>(p, 32)),
-               m3 = _mm512_loadu_ps(scalars<float>(p, 48));
-  const __m512 xy0 = permute2(m0, xy, m1), zw0 = permute2(m0, zw, m1);  // quaternions 0-7
-  const __m512 xy1 = permute2(m2, xy, m3), zw1 = permute2(m2, zw, m3);  // 8-15
-  return {{permute2(xy0, lo, xy1)},
-          {permute2(xy0, hi, xy1)},
-          {permute2(zw0, lo, zw1)},
-          {permute2(zw0, hi, zw1)}};
-}
-inline void store_aos(quat<float>* p, const v4<f32x16>& q) noexcept {
-  static constexpr std::int32_t lo[16] = {0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23},
-                                hi[16] = {8,  24, 9,  25, 10, 26, 11, 27,
-                                          12, 28, 13, 29, 14, 30, 15, 31},
-                                q0[16] = {0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23},
-                                q1[16] = {8,  9,  24, 25, 10, 11, 26, 27,
-                                          12, 13, 28, 29, 14, 15, 30, 31};
-  const __m512 xy0 = permute2(q.x.v, lo, q.y.v), xy1 = permute2(q.x.v, hi, q.y.v);
-  const __m512 zw0 = permute2(q.z.v, lo, q.w.v), zw1 = permute2(q.z.v, hi, q.w.v);
-  _mm512_storeu_ps(scalars<float>(p, 0), permute2(xy0, q0, zw0));
-  _mm512_storeu_ps(scalars<float>(p, 16), permute2(xy0, q1, zw0));
-  _mm512_storeu_ps(scalars<float>(p, 32), permute2(xy1, q0, zw1));
-  _mm512_storeu_ps(scalars<float>(p, 48), permute2(xy1, q1, zw1));
-}
-/// 8 double quaternions (four 512-bit loads) to lanes, the same way.
-inline v4<f64x8> load_aos(const quat<double>* p, f64x8) noexcept {
-  static constexpr std::int64_t xy[8] = {0, 4, 8, 12, 1, 5, 9, 13},
-                                zw[8] = {2, 6, 10, 14, 3, 7, 11, 15},
-                                lo[8] = {0, 1, 2, 3, 8, 9, 10, 11},
-                                hi[8] = {4, 5, 6, 7, 12, 13, 14, 15};
-  const __m512d m0 = _mm512_loadu_pd(scalars<double>(p, 0)),
-                m1 = _mm512_loadu_pd(scalars<double>(p, 8)),
-                m2 = _mm512_loadu_pd(scalars<double>(p, 16)),
-                m3 = _mm512_loadu_pd(scalars<double>(p, 24));
-  const __m512d xy0 = permute2(m0, xy, m1), zw0 = permute2(m0, zw, m1);  // quaternions 0-3
-  const __m512d xy1 = permute2(m2, xy, m3), zw1 = permute2(m2, zw, m3);  // 4-7
-  return {{permute2(xy0, lo, xy1)},
-          {permute2(xy0, hi, xy1)},
-          {permute2(zw0, lo, zw1)},
-          {permute2(zw0, hi, zw1)}};
-}
-inline void store_aos(quat<double>* p, const v4<f64x8>& q) noexcept {
-  static constexpr std::int64_t lo[8] = {0, 1, 2, 3, 8, 9, 10, 11},
-                                hi[8] = {4, 5, 6, 7, 12, 13, 14, 15},
-                                q0[8] = {0, 4, 8, 12, 1, 5, 9, 13},
-                                q1[8] = {2, 6, 10, 14, 3, 7, 11, 15};
-  const __m512d xy0 = permute2(q.x.v, lo, q.y.v), xy1 = permute2(q.x.v, hi, q.y.v);
-  const __m512d zw0 = permute2(q.z.v, lo, q.w.v), zw1 = permute2(q.z.v, hi, q.w.v);
-  _mm512_storeu_pd(scalars<double>(p, 0), permute2(xy0, q0, zw0));
-  _mm512_storeu_pd(scalars<double>(p, 8), permute2(xy0, q1, zw0));
-  _mm512_storeu_pd(scalars<double>(p, 16), permute2(xy1, q0, zw1));
-  _mm512_storeu_pd(scalars<double>(p, 24), permute2(xy1, q1, zw1));
-}
-
-/// rotate1 on the interleaved scalars of L vectors (three registers), with no move to
-/// lanes and back. Output scalar p, component p mod 3 of vector p / 3, is
-/// Σ_k m(p mod 3, k) · in[p − p mod 3 + k]: for each output register and each k one permute
-/// gathers the sources from two neighbouring input registers (in double, one case needs a
-/// masked permute from the third), and the coefficients are per-lane constants. 9 permutes
-/// (10 in double) and 9 arithmetic operations, where moving to lanes and back takes 6
-/// permutes, 12 blends and then 9 arithmetic operations.
-template <class I, std::size_t L>
-struct aos_sources {
-  I i[L];             // into registers first, first + 1 (a two-source permute)
-  std::size_t first;  // 0 or 1
-  unsigned third;     // lanes whose source is in register first + 2 instead
-};
-template <class I, std::size_t L>
-constexpr aos_sources<I, L> aos_sources_of(std::size_t r, std::size_t k) noexcept {
-  aos_sources<I, L> s{};
-  const std::size_t p0 = L * r, lowest = p0 - p0 % 3 + k;
-  s.first = lowest / L > 1 ? 1 : lowest / L;
-  for (std::size_t l = 0; l < L; ++l) {
-    const std::size_t p = p0 + l, src = p - p % 3 + k - L * s.first;
-    s.i[l] = static_cast<I>(src);  // a permute reads the low bits: src - 2 L for the third
-    if (src >= 2 * L) s.third |= 1u << l;
-  }
-  return s;
-}
-inline __m512 permute1_merge(__m512 src, unsigned lanes, __m512 a,
-                             const std::int32_t (&i)[16]) noexcept {
-  return _mm512_mask_permutexvar_ps(src, static_cast<__mmask16>(lanes), indices(i), a);
-}
-inline __m512d permute1_merge(__m512d src, unsigned lanes, __m512d a,
-                              const std::int64_t (&i)[8]) noexcept {
-  return _mm512_mask_permutexvar_pd(src, static_cast<__mmask8>(lanes), indices(i), a);
-}
-template <class V>
-struct index_of;
-template <>
-struct index_of<f32x16> {
-  using type = std::int32_t;
-};
-template <>
-struct index_of<f64x8> {
-  using type = std::int64_t;
-};
-
-/// c[r][k], lane l: m((L r + l) mod 3, k), the coefficient of source k in output register r.
-template <class V>
-struct interleaved_rotation {
-  V c[3][3];
-};
-template <class I, std::size_t L>
-struct lane_indices {
-  I i[L];
-};
-/// Where c[r][k]'s lanes are among the matrix entries in column order.
-template <class I, std::size_t L>
-constexpr lane_indices<I, L> coefficient_indices(std::size_t r, std::size_t k) noexcept {
-  lane_indices<I, L> s{};
-  for (std::size_t l = 0; l < L; ++l) s.i[l] = static_cast<I>(3 * k + (L * r + l) % 3);
-  return s;
-}
-template <std::size_t R, std::size_t K, class V>
-inline V interleaved_coefficient(V lo, V hi) noexcept {
-  static constexpr lane_indices<typename index_of<V>::type, V::n> s =
-      coefficient_indices<typename index_of<V>::type, V::n>(R, K);
-  return {permute2(lo.v, s.i, hi.v)};
-}
-template <class V, class T>
-inline interleaved_rotation<V> make_interleaved_rotation(const mat3<T>& m) noexcept {
-  const T e[2 * V::n] = {m(0, 0), m(1, 0), m(2, 0), m(0, 1), m(1, 1),
-                         m(2, 1), m(0, 2), m(1, 2), m(2, 2)};  // column order, then zeros
-  const V lo = load(e, V{}), hi = load(e + V::n, V{});
-  return {{{interleaved_coefficient<0, 0>(lo, hi), interleaved_coefficient<0, 1>(lo, hi),
-            interleaved_coefficient<0, 2>(lo, hi)},
-           {interleaved_coefficient<1, 0>(lo, hi), interleaved_coefficient<1, 1>(lo, hi),
-            interleaved_coefficient<1, 2>(lo, hi)},
-           {interleaved_coefficient<2, 0>(lo, hi), interleaved_coefficient<2, 1>(lo, hi),
-            interleaved_coefficient<2, 2>(lo, hi)}}};
-}
-inline interleaved_rotation<f32x16> make_aos_rotation(const mat3<float>& m, f32x16) noexcept {
-  return make_interleaved_rotation<f32x16>(m);
-}
-inline interleaved_rotation<f64x8> make_aos_rotation(const mat3<double>& m, f64x8) noexcept {
-  return make_interleaved_rotation<f64x8>(m);
-}
-template <std::size_t R, std::size_t K, class V>
-inline V interleaved_sources(const V (&in)[3]) noexcept {
-  static constexpr aos_sources<typename index_of<V>::type, V::n> s =
-      aos_sources_of<typename index_of<V>::type, V::n>(R, K);
-  V x{permute2(in[s.first].v, s.i, in[s.first + 1].v)};
-  if constexpr (s.third != 0) x.v = permute1_merge(x.v, s.third, in[s.first + 2].v, s.i);
-  return x;
-}
-template <std::size_t R, class V>
-inline V interleaved_row(const interleaved_rotation<V>& m, const V (&in)[3]) noexcept {
-  return fma(
-      m.c[R][2], interleaved_sources<R, 2>(in),
-      fma(m.c[R][1], interleaved_sources<R, 1>(in), m.c[R][0] * interleaved_sources<R, 0>(in)));
-}
-template <class V, class T>
-inline void rotate_aos_block(const interleaved_rotation<V>& m, const vec3<T>* in,
-                             vec3<T>* out) noexcept {
-  constexpr std::size_t L = V::n;
-  const V v[3] = {load(scalars<T>(in, 0), V{}), load(scalars<T>(in, L), V{}),
-                  load(scalars<T>(in, 2 * L), V{})};
-  const V o0 = interleaved_row<0>(m, v), o1 = interleaved_row<1>(m, v),
-          o2 = interleaved_row<2>(m, v);
-  store(scalars<T>(out, 0), o0), store(scalars<T>(out, L), o1), store(scalars<T>(out, 2 * L), o2);
-}
-#endif  // ORIENT_DETAIL_HAS_AVX512_PATH
 
 /// Four SoA arrays (x, y, z, w) at element i to lanes, and back.
 template <class V, class T>
-ORIENT_DETAIL_AVX2 inline v4<V> load_soa(const T* const p[4], std::size_t i, V) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline v4<V> load_soa(const T* const p[4], std::size_t i, V) noexcept {
   return {load(p[0] + i, V{}), load(p[1] + i, V{}), load(p[2] + i, V{}), load(p[3] + i, V{})};
 }
 template <class V, class T>
-ORIENT_DETAIL_AVX2 inline void store_soa(T* const p[4], std::size_t i, const v4<V>& q) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline void store_soa(T* const p[4], std::size_t i, const v4<V>& q) noexcept {
   store(p[0] + i, q.x), store(p[1] + i, q.y), store(p[2] + i, q.z), store(p[3] + i, q.w);
 }
 
@@ -865,7 +510,7 @@ ORIENT_DETAIL_AVX2 inline void store_soa(T* const p[4], std::size_t i, const v4<
 // it sits in the array. ----
 
 template <class V, class T>
-ORIENT_DETAIL_AVX2 void rotate1_soa_simd(const quat<T>& q, const T* x, const T* y, const T* z,
+ORIENT_DETAIL_TARGET_AVX2 void rotate1_soa_simd(const quat<T>& q, const T* x, const T* y, const T* z,
                                          T* ox, T* oy, T* oz, std::size_t n) noexcept {
   constexpr std::size_t L = V::n;
   const m3<V> rm = splat_mat<V>(to_mat3(q));
@@ -895,7 +540,7 @@ ORIENT_DETAIL_AVX2 void rotate1_soa_simd(const quat<T>& q, const T* x, const T* 
 }
 
 template <class V, class T>
-ORIENT_DETAIL_AVX2 void rotate_soa_simd(const T* qx, const T* qy, const T* qz, const T* qw,
+ORIENT_DETAIL_TARGET_AVX2 void rotate_soa_simd(const T* qx, const T* qy, const T* qz, const T* qw,
                                         const T* x, const T* y, const T* z, T* ox, T* oy, T* oz,
                                         std::size_t n) noexcept {
   constexpr std::size_t L = V::n;
@@ -931,7 +576,7 @@ ORIENT_DETAIL_AVX2 void rotate_soa_simd(const T* qx, const T* qy, const T* qz, c
 }
 
 template <class V, class T>
-ORIENT_DETAIL_AVX2 void rotate1_aos_simd(const quat<T>& q, const vec3<T>* in, vec3<T>* out,
+ORIENT_DETAIL_TARGET_AVX2 void rotate1_aos_simd(const quat<T>& q, const vec3<T>* in, vec3<T>* out,
                                          std::size_t n) noexcept {
   constexpr std::size_t L = V::n;
   const auto m = make_aos_rotation(to_mat3(q), V{});
@@ -945,7 +590,7 @@ ORIENT_DETAIL_AVX2 void rotate1_aos_simd(const quat<T>& q, const vec3<T>* in, ve
 }
 
 template <class V, class T>
-ORIENT_DETAIL_AVX2 void rotate_aos_simd(const quat<T>* q, const vec3<T>* in, vec3<T>* out,
+ORIENT_DETAIL_TARGET_AVX2 void rotate_aos_simd(const quat<T>* q, const vec3<T>* in, vec3<T>* out,
                                         std::size_t n) noexcept {
   constexpr std::size_t L = V::n;
   std::size_t i = 0;
@@ -962,13 +607,13 @@ ORIENT_DETAIL_AVX2 void rotate_aos_simd(const quat<T>* q, const vec3<T>* in, vec
 
 /// The t of the register at i: t[i..] (t_step = 1) or the one t (t_step = 0).
 template <class V, class T>
-ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE V t_lanes(const T* t, std::size_t t_step,
+ORIENT_DETAIL_TARGET_AVX2 ORIENT_DETAIL_ALWAYS_INLINE V t_lanes(const T* t, std::size_t t_step,
                                                          std::size_t i) noexcept {
   return t_step ? load(t + i, V{}) : splat(*t, V{});
 }
 /// True when every t of the `vectors` registers from i is in [0, 1].
 template <class V, class T>
-ORIENT_DETAIL_AVX2 inline bool t_in_unit_interval(const T* t, std::size_t t_step, std::size_t i,
+ORIENT_DETAIL_TARGET_AVX2 inline bool t_in_unit_interval(const T* t, std::size_t t_step, std::size_t i,
                                                   std::size_t vectors) noexcept {
   if (!t_step) return all_unit_interval(splat(*t, V{}));
   bool in = true;
@@ -995,7 +640,7 @@ inline constexpr std::size_t slerp_block = 8;
 
 /// Step 3 for AoS pairs: one register at i.
 template <class V, class K, class T>
-ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void slerp_aos_register(const quat<T>* a,
+ORIENT_DETAIL_TARGET_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void slerp_aos_register(const quat<T>* a,
                                                                        const quat<T>* b, const T* t,
                                                                        std::size_t t_step,
                                                                        quat<T>* out,
@@ -1012,7 +657,7 @@ ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void slerp_aos_register(const qua
 
 /// Slerp (kernel K) of AoS pairs; t is one value (t_step = 0) or an array (t_step = 1).
 template <class V, class K, class T>
-ORIENT_DETAIL_AVX2 void slerp_aos_simd(const quat<T>* a, const quat<T>* b, const T* t,
+ORIENT_DETAIL_TARGET_AVX2 void slerp_aos_simd(const quat<T>* a, const quat<T>* b, const T* t,
                                        std::size_t t_step, quat<T>* out, std::size_t n) noexcept {
   constexpr std::size_t L = V::n, B = slerp_block;
   std::size_t i = 0;
@@ -1060,7 +705,7 @@ ORIENT_DETAIL_AVX2 void slerp_aos_simd(const quat<T>* a, const quat<T>* b, const
 
 /// Step 3 for SoA pairs: one register at i.
 template <class V, class K, class T>
-ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void slerp_soa_register(
+ORIENT_DETAIL_TARGET_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void slerp_soa_register(
     const T* const a[4], const T* const b[4], const T* t, std::size_t t_step, T* const o[4],
     std::size_t i) noexcept {
   constexpr std::size_t L = V::n;
@@ -1081,7 +726,7 @@ ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void slerp_soa_register(
 /// Slerp (kernel K) of SoA pairs; t_step as above. o may be a or b: each step reads its
 /// own lanes before it stores them.
 template <class V, class K, class T>
-ORIENT_DETAIL_AVX2 void slerp_soa_simd(const T* const a[4], const T* const b[4], const T* t,
+ORIENT_DETAIL_TARGET_AVX2 void slerp_soa_simd(const T* const a[4], const T* const b[4], const T* t,
                                        std::size_t t_step, T* const o[4], std::size_t n) noexcept {
   constexpr std::size_t L = V::n, B = slerp_block;
   std::size_t i = 0;
@@ -1138,7 +783,7 @@ ORIENT_DETAIL_AVX2 void slerp_soa_simd(const T* const a[4], const T* const b[4],
 // or NaN goes through the scalar function.
 
 /// Double lanes: all |a| ≤ limit (false for NaN).
-ORIENT_DETAIL_AVX2 inline bool all_within(f64x4 a, double limit) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline bool all_within(f64x4 a, double limit) noexcept {
   const __m256d m = _mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v);
   return _mm256_movemask_pd(_mm256_cmp_pd(m, _mm256_set1_pd(limit), _CMP_LE_OQ)) == 0xf;
 }
@@ -1146,16 +791,16 @@ ORIENT_DETAIL_AVX2 inline bool all_within(f64x4 a, double limit) noexcept {
 template <class F>
 struct lanes_of_double;
 /// 8 floats to two double registers, and back.
-ORIENT_DETAIL_AVX2 inline void widen(f32x8 a, f64x4& lo, f64x4& hi) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline void widen(f32x8 a, f64x4& lo, f64x4& hi) noexcept {
   lo.v = _mm256_cvtps_pd(_mm256_castps256_ps128(a.v));
   hi.v = _mm256_cvtps_pd(_mm256_extractf128_ps(a.v, 1));
 }
-ORIENT_DETAIL_AVX2 inline f32x8 narrow(f64x4 lo, f64x4 hi) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f32x8 narrow(f64x4 lo, f64x4 hi) noexcept {
   return {_mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(lo.v)), _mm256_cvtpd_ps(hi.v),
                                1)};
 }
 /// 8 conversions in two double registers stored as float quaternions.
-ORIENT_DETAIL_AVX2 inline void store_narrowed(quat<float>* out, const v4<f64x4>& lo,
+ORIENT_DETAIL_TARGET_AVX2 inline void store_narrowed(quat<float>* out, const v4<f64x4>& lo,
                                               const v4<f64x4>& hi) noexcept {
   store_aos(out, v4<f32x8>{narrow(lo.x, hi.x), narrow(lo.y, hi.y), narrow(lo.z, hi.z),
                            narrow(lo.w, hi.w)});
@@ -1164,55 +809,11 @@ template <>
 struct lanes_of_double<f32x8> {
   using type = f64x4;
 };
-#if ORIENT_DETAIL_HAS_AVX512_PATH
-// (all-ones zeroing masks where the plain intrinsic trips g++ 12's -Wuninitialized, as for sqrt)
-inline bool all_within(f64x8 a, double limit) noexcept {
-  const __m512d m =
-      _mm512_castsi512_pd(_mm512_and_si512(_mm512_castpd_si512(a.v), _mm512_set1_epi64(INT64_MAX)));
-  return _mm512_cmp_pd_mask(m, _mm512_set1_pd(limit), _CMP_LE_OQ) == 0xff;
-}
-inline f64x8 fnma(f64x8 a, f64x8 b, f64x8 c) noexcept { return {_mm512_fnmadd_pd(a.v, b.v, c.v)}; }
-inline f64x8 sign_of(f64x8 a) noexcept {
-  return {_mm512_castsi512_pd(
-      _mm512_and_si512(_mm512_castpd_si512(a.v), _mm512_set1_epi64(INT64_MIN)))};
-}
-inline f64x8 bit_or(f64x8 a, f64x8 b) noexcept {
-  return {_mm512_castsi512_pd(_mm512_or_si512(_mm512_castpd_si512(a.v), _mm512_castpd_si512(b.v)))};
-}
-inline void to_quadrant(f64x8 shifted, f64x8& s, f64x8& c) noexcept {
-  const __m512i q = _mm512_castpd_si512(shifted.v);
-  const __mmask8 odd = _mm512_test_epi64_mask(q, _mm512_set1_epi64(1));
-  const __m512i sign = _mm512_set1_epi64(INT64_MIN);
-  const __m512i s_neg = _mm512_and_si512(_mm512_maskz_slli_epi64(0xff, q, 62), sign);
-  const __m512i c_neg = _mm512_and_si512(
-      _mm512_maskz_slli_epi64(0xff, _mm512_add_epi64(q, _mm512_set1_epi64(1)), 62), sign);
-  const __m512d sr = s.v, cr = c.v;
-  s.v = _mm512_castsi512_pd(
-      _mm512_xor_si512(_mm512_castpd_si512(_mm512_mask_blend_pd(odd, sr, cr)), s_neg));
-  c.v = _mm512_castsi512_pd(
-      _mm512_xor_si512(_mm512_castpd_si512(_mm512_mask_blend_pd(odd, cr, sr)), c_neg));
-}
-inline void widen(f32x16 a, f64x8& lo, f64x8& hi) noexcept {
-  const __m512d d = _mm512_castps_pd(a.v);
-  lo.v = _mm512_maskz_cvtps_pd(0xff, _mm256_castpd_ps(_mm512_maskz_extractf64x4_pd(0xf, d, 0)));
-  hi.v = _mm512_maskz_cvtps_pd(0xff, _mm256_castpd_ps(_mm512_maskz_extractf64x4_pd(0xf, d, 1)));
-}
-/// 16 conversions in two double registers stored as float quaternions, 8 at a time.
-inline void store_narrowed(quat<float>* out, const v4<f64x8>& lo, const v4<f64x8>& hi) noexcept {
-  const auto narrow = [](f64x8 a) { return f32x8{_mm512_maskz_cvtpd_ps(0xff, a.v)}; };
-  store_aos(out, v4<f32x8>{narrow(lo.x), narrow(lo.y), narrow(lo.z), narrow(lo.w)});
-  store_aos(out + 8, v4<f32x8>{narrow(hi.x), narrow(hi.y), narrow(hi.z), narrow(hi.w)});
-}
-template <>
-struct lanes_of_double<f32x16> {
-  using type = f64x8;
-};
-#endif
 
 /// euler.hpp's extrinsic_to_quat<I, J, K> on lanes: q_K(a3) · q_J(a2) · q_I(a1) from the
 /// half angles' sines and cosines, the same products in the same order.
 template <int I, int J, int K, class D>
-ORIENT_DETAIL_AVX2 inline v4<D> extrinsic_lanes(const sc_lanes<D>& h1, const sc_lanes<D>& h2,
+ORIENT_DETAIL_TARGET_AVX2 inline v4<D> extrinsic_lanes(const sc_lanes<D>& h1, const sc_lanes<D>& h2,
                                                 const sc_lanes<D>& h3) noexcept {
   constexpr int M = 3 - I - J;
   constexpr bool cyclic = J == (I + 1) % 3;
@@ -1234,7 +835,7 @@ ORIENT_DETAIL_AVX2 inline v4<D> extrinsic_lanes(const sc_lanes<D>& h1, const sc_
 /// The half angles' conversion on double lanes a (first, second, third), into q; false when an
 /// angle is out of the lanes' range. `object` swaps first and third (see euler.hpp's to_quat).
 template <int I, int J, int K, class T, class D>
-ORIENT_DETAIL_AVX2 inline bool euler_lanes(const v3<D>& a, bool object, v4<D>& q) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline bool euler_lanes(const v3<D>& a, bool object, v4<D>& q) noexcept {
   const D half = splat(0.5, D{});
   const D a1 = (object ? a.z : a.x) * half, a2 = a.y * half, a3 = (object ? a.x : a.z) * half;
   constexpr double limit = trig_poly<double>::reduce_limit;
@@ -1258,7 +859,7 @@ ORIENT_DETAIL_NOINLINE void euler_to_quat_scalar(const void* in, quat<T>* out, s
 /// V::n conversions: the angles of V::n packed triples at in to quaternions at out (always
 /// inlined, as to_quat_step below).
 template <int I, int J, int K, class V, class T>
-ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void euler_to_quat_step(const void* in, quat<T>* out,
+ORIENT_DETAIL_TARGET_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void euler_to_quat_step(const void* in, quat<T>* out,
                                                                        bool object) noexcept {
   const v3<V> a = load_aos(static_cast<const vec3<T>*>(in), V{});
   if constexpr (std::is_same_v<T, double>) {
@@ -1278,7 +879,7 @@ ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void euler_to_quat_step(const voi
 /// n triples (euler<T> or rpy<T>: three packed T) at in to quaternions, sequence I, J, K
 /// of the world frame (object: with first and third swapped, the axes already reversed).
 template <int I, int J, int K, class V, class T>
-ORIENT_DETAIL_AVX2 void euler_to_quat_simd(const void* in, quat<T>* out, std::size_t n,
+ORIENT_DETAIL_TARGET_AVX2 void euler_to_quat_simd(const void* in, quat<T>* out, std::size_t n,
                                            bool object) noexcept {
   constexpr std::size_t L = V::n;
   std::size_t i = 0;
@@ -1298,7 +899,7 @@ ORIENT_DETAIL_AVX2 void euler_to_quat_simd(const void* in, quat<T>* out, std::si
 /// method, the tournament's tie rule, one square root and one division), so every lane is
 /// that function's result to the bit.
 template <class V>
-ORIENT_DETAIL_AVX2 inline v4<V> to_quat_lanes(const v3<V> (&r)[3]) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline v4<V> to_quat_lanes(const v3<V> (&r)[3]) noexcept {
   const V m00 = r[0].x, m01 = r[0].y, m02 = r[0].z;
   const V m10 = r[1].x, m11 = r[1].y, m12 = r[1].z;
   const V m20 = r[2].x, m21 = r[2].y, m22 = r[2].z;
@@ -1326,7 +927,7 @@ struct matrix_rows {
 /// V::n matrices at p to lanes: the vec3 de-interleave applied to their 3 V::n columns, then
 /// to each component of those (component k of the columns in order is row k).
 template <class V, class T>
-ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE matrix_rows<V> load_matrices(const mat3<T>* p,
+ORIENT_DETAIL_TARGET_AVX2 ORIENT_DETAIL_ALWAYS_INLINE matrix_rows<V> load_matrices(const mat3<T>* p,
                                                                             V) noexcept {
   constexpr std::size_t L = V::n;
   const auto at = [p](std::size_t k) { return scalars<T>(p, k * L); };
@@ -1338,7 +939,7 @@ ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE matrix_rows<V> load_matrices(cons
 }
 /// Entries j and j + 1 of 4 double matrices at e (9 doubles apart) on lanes: two 128-bit
 /// loads joined per half (matrices 0 and 2, 1 and 3), then the lanes in order by unpacks.
-ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void entry_pair(const double* e, __m256d& first,
+ORIENT_DETAIL_TARGET_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void entry_pair(const double* e, __m256d& first,
                                                                __m256d& second) noexcept {
   const __m256d a =
       _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(e)), _mm_loadu_pd(e + 18), 1);
@@ -1349,7 +950,7 @@ ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void entry_pair(const double* e, 
 }
 /// 4 double matrices: the entries by pairs, (7, 8) last so that entry 7 comes twice: 20
 /// shuffles where the two rounds of de-interleave take 54.
-ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE matrix_rows<f64x4> load_matrices(
+ORIENT_DETAIL_TARGET_AVX2 ORIENT_DETAIL_ALWAYS_INLINE matrix_rows<f64x4> load_matrices(
     const mat3<double>* p, f64x4) noexcept {
   const double* e = scalars<double>(p, 0);
   __m256d m00, m10, m20, m01, m11, m21, m02, m12, m22;
@@ -1361,14 +962,14 @@ ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE matrix_rows<f64x4> load_matrices(
 /// L matrices at in to quaternions at out (always inlined: g++ -O2 otherwise calls it from
 /// both the loop and the tail, 1.8x GLM's time in double instead of 0.9).
 template <class V, class T>
-ORIENT_DETAIL_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void to_quat_step(const mat3<T>* in,
+ORIENT_DETAIL_TARGET_AVX2 ORIENT_DETAIL_ALWAYS_INLINE void to_quat_step(const mat3<T>* in,
                                                                  quat<T>* out) noexcept {
   store_aos(out, to_quat_lanes(load_matrices(in, V{}).r));
 }
 
 /// to_quat of n matrices.
 template <class V, class T>
-ORIENT_DETAIL_AVX2 void matrices_to_quat_simd(const mat3<T>* in, quat<T>* out,
+ORIENT_DETAIL_TARGET_AVX2 void matrices_to_quat_simd(const mat3<T>* in, quat<T>* out,
                                               std::size_t n) noexcept {
   constexpr std::size_t L = V::n;
   std::size_t i = 0;
@@ -1381,21 +982,15 @@ ORIENT_DETAIL_AVX2 void matrices_to_quat_simd(const mat3<T>* in, quat<T>* out,
   to_quat_step<V>(mb, qb);
   std::memcpy(static_cast<void*>(out + i), qb, (n - i) * sizeof(quat<T>));
 }
-#endif  // ORIENT_DETAIL_HAS_AVX2_PATH
+#endif  // ORIENT_DETAIL_BATCH_SIMD
 
 /// Runs f(tag<V>{}) with the lane type V of path p for T and returns true, or returns
 /// false when p resolves to the scalar path (or T is long double).
 template <class T, class F>
 bool run_simd(batch_path p, F&& f) noexcept {
-#if ORIENT_DETAIL_HAS_AVX2_PATH
+#if ORIENT_DETAIL_BATCH_SIMD
   if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
     if (p == batch_path::scalar) return false;
-#if ORIENT_DETAIL_HAS_AVX512_PATH
-    if (p != batch_path::avx2) {
-      f(tag<std::conditional_t<std::is_same_v<T, float>, f32x16, f64x8>>{});
-      return true;
-    }
-#endif
     if (active_batch_path() == batch_path::scalar) return false;
     f(tag<typename lanes_of<T>::type>{});
     return true;
@@ -1415,7 +1010,7 @@ bool run_simd(batch_path p, F&& f) noexcept {
 template <class T>
 void rotate(const quat<T>& q, const vec3<T>* in, vec3<T>* out, std::size_t n,
             batch_path path = batch_path::automatic) noexcept {
-#if ORIENT_DETAIL_HAS_AVX2_PATH
+#if ORIENT_DETAIL_BATCH_SIMD
   if (detail::batch::run_simd<T>(path, [&](auto v) {
         detail::batch::rotate1_aos_simd<typename decltype(v)::type>(q, in, out, n);
       }))
@@ -1429,7 +1024,7 @@ void rotate(const quat<T>& q, const vec3<T>* in, vec3<T>* out, std::size_t n,
 template <class T>
 void rotate(const quat<T>* q, const vec3<T>* in, vec3<T>* out, std::size_t n,
             batch_path path = batch_path::automatic) noexcept {
-#if ORIENT_DETAIL_HAS_AVX2_PATH
+#if ORIENT_DETAIL_BATCH_SIMD
   if (detail::batch::run_simd<T>(path, [&](auto v) {
         detail::batch::rotate_aos_simd<typename decltype(v)::type>(q, in, out, n);
       }))
@@ -1445,7 +1040,7 @@ namespace batch {
 template <class K, class T>
 void slerp_aos(const quat<T>* a, const quat<T>* b, const T* t, std::size_t t_step, quat<T>* out,
                std::size_t n, batch_path path) noexcept {
-#if ORIENT_DETAIL_HAS_AVX2_PATH
+#if ORIENT_DETAIL_BATCH_SIMD
   if (run_simd<T>(path, [&](auto v) {
         slerp_aos_simd<typename decltype(v)::type, K>(a, b, t, t_step, out, n);
       }))
@@ -1505,7 +1100,7 @@ template <class T>
 void to_quat(const mat3<T>* in, quat<T>* out, std::size_t n,
              batch_path path = batch_path::automatic) noexcept {
   static_assert(sizeof(mat3<T>) == 9 * sizeof(T), "mat3 is nine packed scalars");
-#if ORIENT_DETAIL_HAS_AVX2_PATH
+#if ORIENT_DETAIL_BATCH_SIMD
   if (detail::batch::run_simd<T>(path, [&](auto v) {
         detail::batch::matrices_to_quat_simd<typename decltype(v)::type>(in, out, n);
       }))
@@ -1525,7 +1120,7 @@ template <class T>
 void to_quat(const euler<T>* in, quat<T>* out, std::size_t n, axes ax, frame f,
              batch_path path = batch_path::automatic) noexcept {
   static_assert(sizeof(euler<T>) == 3 * sizeof(T), "euler is three packed scalars");
-#if ORIENT_DETAIL_HAS_AVX2_PATH
+#if ORIENT_DETAIL_BATCH_SIMD
   const bool object = f == frame::object;
   if (detail::batch::run_simd<T>(path, [&](auto v) {
         detail::with_axes(object ? reversed(ax) : ax, [&](auto i, auto j, auto k) {
@@ -1546,7 +1141,7 @@ template <class T>
 void to_quat(const rpy<T>* in, quat<T>* out, std::size_t n, frame f = frame::world,
              batch_path path = batch_path::automatic) noexcept {
   static_assert(sizeof(rpy<T>) == 3 * sizeof(T), "rpy is three packed scalars");
-#if ORIENT_DETAIL_HAS_AVX2_PATH
+#if ORIENT_DETAIL_BATCH_SIMD
   const bool object = f == frame::object;
   if (detail::batch::run_simd<T>(path, [&](auto v) {
         using V = typename decltype(v)::type;
@@ -1584,7 +1179,7 @@ template <class T>
 void rotate(const quat<T>& q, const vec3_soa<T>& in, vec3_soa<T>& out,
             batch_path path = batch_path::automatic) noexcept {
   const std::size_t n = detail::batch::common_size(in, out);
-#if ORIENT_DETAIL_HAS_AVX2_PATH
+#if ORIENT_DETAIL_BATCH_SIMD
   if (detail::batch::run_simd<T>(path, [&](auto v) {
         detail::batch::rotate1_soa_simd<typename decltype(v)::type>(
             q, in.x.data(), in.y.data(), in.z.data(), out.x.data(), out.y.data(), out.z.data(), n);
@@ -1604,7 +1199,7 @@ void rotate(const quat_soa<T>& q, const vec3_soa<T>& in, vec3_soa<T>& out,
   const std::size_t n = detail::batch::common_size(in, out) < detail::batch::common_size(in, q)
                             ? detail::batch::common_size(in, out)
                             : detail::batch::common_size(in, q);
-#if ORIENT_DETAIL_HAS_AVX2_PATH
+#if ORIENT_DETAIL_BATCH_SIMD
   if (detail::batch::run_simd<T>(path, [&](auto v) {
         detail::batch::rotate_soa_simd<typename decltype(v)::type>(
             q.x.data(), q.y.data(), q.z.data(), q.w.data(), in.x.data(), in.y.data(), in.z.data(),
@@ -1621,7 +1216,7 @@ namespace batch {
 template <class K, class T>
 void slerp_soa(const quat_soa<T>& a, const quat_soa<T>& b, const T* t, std::size_t t_step,
                quat_soa<T>& out, std::size_t n, batch_path path) noexcept {
-#if ORIENT_DETAIL_HAS_AVX2_PATH
+#if ORIENT_DETAIL_BATCH_SIMD
   if (run_simd<T>(path, [&](auto v) {
         const T* const pa[4] = {a.x.data(), a.y.data(), a.z.data(), a.w.data()};
         const T* const pb[4] = {b.x.data(), b.y.data(), b.z.data(), b.w.data()};

@@ -13,7 +13,6 @@
 #include <type_traits>
 
 #include "config.hpp"
-#include "detail/to_quat_simd.hpp"
 #include "mat3.hpp"
 #include "mat4.hpp"
 #include "quat.hpp"
@@ -51,8 +50,7 @@ constexpr mat4<T> rigid(const quat<T>& q, vec3<T> translation) noexcept {
 }
 
 namespace detail {
-/// to_quat(mat3) for any T in plain scalar code (see to_quat below; to_quat_simd.hpp has
-/// the same operations on SIMD lanes).
+/// to_quat(mat3)'s selects and arithmetic (see to_quat below).
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE quat<T> to_quat_generic(const mat3<T>& m) noexcept {
   const T m00 = m.c[0].x, m10 = m.c[0].y, m20 = m.c[0].z;
@@ -89,17 +87,10 @@ ORIENT_DETAIL_ALWAYS_INLINE quat<T> to_quat_generic(const mat3<T>& m) noexcept {
 /// largest of 4w², 4x², 4y², 4z² (at least 1), so no component comes from a cancelled
 /// difference. The largest of |w|, |x|, |y|, |z| comes out positive, as in GLM's
 /// quat_cast. m must be a rotation (nothing is checked; see try_to_quat); the result is
-/// unit and within a few ε of the exact quaternion. NaN in, NaN out. Builds that target
-/// AVX2 and FMA compute float and double on SIMD lanes with no branch, with the same
-/// result to the bit for every finite matrix; other builds use selects (which g++ may
-/// compile as jumps). Always inlined (g++ otherwise keeps the float one out of line, a
-/// call per matrix in a loop).
+/// unit and within a few ε of the exact quaternion. NaN in, NaN out. Always inlined (g++
+/// otherwise keeps the float one out of line, a call per matrix in a loop).
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE quat<T> to_quat(const mat3<T>& m) noexcept {
-#if defined(ORIENT_DETAIL_TO_QUAT_SIMD)
-  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>)
-    return detail::to_quat_simd(m);
-#endif
   return detail::to_quat_generic(m);
 }
 

@@ -24,7 +24,8 @@
 #include "angle.hpp"
 #include "convert.hpp"
 #include "detail/atan2_lanes.hpp"
-#include "detail/euler_simd.hpp"
+#include "detail/euler_sse2.hpp"
+#include "detail/sqrt.hpp"
 #include "detail/trig.hpp"
 #include "frame.hpp"
 #include "mat3.hpp"
@@ -205,51 +206,34 @@ constexpr T component(const quat<T>& q, int i) noexcept {
   return i == 0 ? q.x : (i == 1 ? q.y : q.z);
 }
 
-/// The sines and cosines of a1/2, a2/2, a3/2, in the type C the quaternion product is
-/// formed in. With exact_table (float only), half_sincos_exact: no branch and no library
-/// call for any float, so a loop of conversions vectorizes; C is double, and the product in
-/// double rounds each component once (worst error 1.5 ε instead of 3.5 ε). Otherwise, one
-/// range check for the three angles, then the polynomials of T, and std::sin/cos beyond
-/// the range. exact_table is the default where the loop vectorizes: g++ targeting AVX-512
-/// (ORIENT_DETAIL_CALL_FREE). Elsewhere it would cost: in scalar code the table path, and
-/// even the double polynomials after the range check, take 1.8x the time of the float
-/// polynomials (to_quat(rpy) f32 at g++ -O2: 16.7 -> 30.7 ns, clang++ -O2 16.9 -> 29.3).
-template <class T, bool exact_table>
-using half_angle_t = std::conditional_t<std::is_same_v<T, float> && exact_table, double, T>;
-
-template <bool exact_table, class T, class C = half_angle_t<T, exact_table>>
-ORIENT_DETAIL_ALWAYS_INLINE void half_sincos3(T a1, T a2, T a3, sin_cos<C>& h1, sin_cos<C>& h2,
-                                              sin_cos<C>& h3) noexcept {
-  if constexpr (!std::is_same_v<C, T>) {
-    h1 = half_sincos_exact(a1), h2 = half_sincos_exact(a2), h3 = half_sincos_exact(a3);
-  } else {
-    const T x1 = a1 * T(0.5), x2 = a2 * T(0.5), x3 = a3 * T(0.5);
-    // One range check for the three angles (a single predictable branch), then the three
-    // polynomial evaluations with no branch between them. The sum is NaN if any angle is
-    // NaN (which must not reach sincos_reduced), and in range only if each angle is.
-    if constexpr (has_trig_poly<T>) {
-      if (in_reduce_range(std::fabs(x1) + std::fabs(x2) + std::fabs(x3))) {
-        h1 = sincos_reduced(x1), h2 = sincos_reduced(x2), h3 = sincos_reduced(x3);
-      } else {
-        h1 = sincos(x1), h2 = sincos(x2), h3 = sincos(x3);
-      }
-    } else {
-      h1 = sincos(x1), h2 = sincos(x2), h3 = sincos(x3);
+/// The sines and cosines of a1/2, a2/2, a3/2: one range check for the three angles (a
+/// single predictable branch), then the polynomials of T, and std::sin/cos beyond the range.
+template <class T>
+ORIENT_DETAIL_ALWAYS_INLINE void half_sincos3(T a1, T a2, T a3, sin_cos<T>& h1, sin_cos<T>& h2,
+                                              sin_cos<T>& h3) noexcept {
+  const T x1 = a1 * T(0.5), x2 = a2 * T(0.5), x3 = a3 * T(0.5);
+  // The sum is NaN if any angle is NaN (which must not reach sincos_reduced), and in range
+  // only if each angle is.
+  if constexpr (has_trig_poly<T>) {
+    if (in_reduce_range(std::fabs(x1) + std::fabs(x2) + std::fabs(x3))) {
+      h1 = sincos_reduced(x1), h2 = sincos_reduced(x2), h3 = sincos_reduced(x3);
+      return;
     }
   }
+  h1 = sincos(x1), h2 = sincos(x2), h3 = sincos(x3);
 }
 
 /// q_K(a3) · q_J(a2) · q_I(a1): turns about the fixed axes I, then J, then K (I ≠ J ≠ K,
 /// K == I allowed), each basis quaternion [cos a/2, sin a/2 e]. 6 sin/cos and about 20
 /// multiplications, with no multiplication by a known zero.
-template <int I, int J, int K, class T, bool exact_table = ORIENT_DETAIL_CALL_FREE != 0>
+template <int I, int J, int K, class T>
 ORIENT_DETAIL_ALWAYS_INLINE quat<T> extrinsic_to_quat(T a1, T a2, T a3) noexcept {
   static_assert(I != J && J != K, "consecutive axes must differ");
-  using C = half_angle_t<T, exact_table>;
+  using C = T;
   constexpr int M = 3 - I - J;               // the axis not in {I, J}
   constexpr bool cyclic = J == (I + 1) % 3;  // (I, J, M) an even permutation
   sin_cos<C> h1, h2, h3;
-  half_sincos3<exact_table>(a1, a2, a3, h1, h2, h3);
+  half_sincos3(a1, a2, a3, h1, h2, h3);
   const C c1 = h1.c, s1 = h1.s, c2 = h2.c, s2 = h2.s, c3 = h3.c, s3 = h3.s;
   // p = q_J(a2) q_I(a1) = [c2 c1, c2 s1 e_I + c1 s2 e_J + s2 s1 (e_J × e_I)].
   quat<C> p;
@@ -264,12 +248,7 @@ ORIENT_DETAIL_ALWAYS_INLINE quat<T> extrinsic_to_quat(T a1, T a2, T a3) noexcept
   component(q, K) = c3 * component(p, K) + s3 * p.w;
   component(q, K1) = c3 * component(p, K1) - s3 * component(p, K2);
   component(q, K2) = c3 * component(p, K2) + s3 * component(p, K1);
-  if constexpr (std::is_same_v<C, T>) {
-    return q;
-  } else {
-    return quat<T>::from_xyzw(static_cast<T>(q.x), static_cast<T>(q.y), static_cast<T>(q.z),
-                              static_cast<T>(q.w));
-  }
+  return q;
 }
 
 /// extrinsic_to_quat kept out of line: where the SIMD lanes take the common case, the
@@ -279,21 +258,11 @@ ORIENT_DETAIL_NOINLINE quat<T> extrinsic_to_quat_outline(T a1, T a2, T a3) noexc
   return extrinsic_to_quat<I, J, K>(a1, a2, a3);
 }
 
-/// What the public conversions call: on SIMD lanes where the build has them (float and
-/// double with AVX2 and FMA, float on SSE2 without them: euler_simd.hpp), else
-/// extrinsic_to_quat.
+/// What the public conversions call: extrinsic_to_quat, for float on SSE2's lanes where
+/// the build has them (detail/platform.hpp, exception 1; the same bits).
 template <int I, int J, int K, class T>
 ORIENT_DETAIL_ALWAYS_INLINE quat<T> euler_to_quat(T a1, T a2, T a3) noexcept {
-#if defined(ORIENT_DETAIL_EULER_SIMD)
-  // float with the table path (g++ targeting AVX-512) stays scalar code: a loop of it
-  // vectorizes over 16 conversions at a time, faster than the lanes of one.
-  if constexpr (std::is_same_v<T, double> ||
-                (std::is_same_v<T, float> && !ORIENT_DETAIL_CALL_FREE)) {
-    quat<T> q;
-    if (extrinsic_to_quat_simd<I, J, K>(a1, a2, a3, q)) return q;
-    return extrinsic_to_quat_outline<I, J, K>(a1, a2, a3);
-  }
-#elif defined(ORIENT_DETAIL_EULER_SSE2)
+#if ORIENT_DETAIL_SSE2_LANES
   if constexpr (std::is_same_v<T, float>) {
     quat<T> q;
     if (extrinsic_to_quat_sse2<I, J, K>(a1, a2, a3, q)) return q;
@@ -313,19 +282,13 @@ struct euler_solution {
 };
 
 /// The product u v of the complex numbers u = (ur, ui), v = (vr, vi), and arg(u v) in
-/// (−π, π]. In builds with FMA the two contractions are spelled out: the compiler would
-/// otherwise contract each inlined copy its own way, and extrinsic_from_quat's two paths
-/// (off_lock_angles and the plain code) would differ in the last bit (or give π against
-/// −π where a sum is ±0).
+/// (−π, π]. (A build with FMA contraction may contract each inlined copy its own way.)
 template <class T>
 struct complex_parts {
   T im, re;
 };
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE complex_parts<T> product_parts(T ur, T ui, T vr, T vi) noexcept {
-#if defined(__FMA__)
-  if constexpr (has_trig_poly<T>) return {std::fma(ur, vi, ui * vr), std::fma(ur, vr, -(ui * vi))};
-#endif
   return {ur * vi + ui * vr, ur * vr - ui * vi};
 }
 template <class T>
@@ -335,22 +298,12 @@ ORIENT_DETAIL_ALWAYS_INLINE T arg_product(T ur, T ui, T vr, T vi) noexcept {
 }
 
 /// Whether extrinsic_from_quat takes its three atan2 with the off-lock arguments before
-/// the lock test (off_lock_angles): not where a loop of its branch-free code vectorizes
-/// (g++ AVX-512 for both types, clang++ AVX2 for double); float only with the SSE2 lanes.
-#if defined(__clang__) && defined(__AVX2__)
-inline constexpr bool double_off_lock_first = false;
-#else
-inline constexpr bool double_off_lock_first = true;
-#endif
-#if defined(ORIENT_DETAIL_ATAN2_LANES)
-inline constexpr bool float_off_lock_first = true;
-#else
-inline constexpr bool float_off_lock_first = false;
-#endif
+/// the lock test (off_lock_angles), so that none waits for it: float with the SSE2 lanes,
+/// double except where a loop of the branch-free code vectorizes (platform.hpp, exception
+/// 3). The same bits either way.
 template <class T>
-constexpr bool off_lock_first =
-    !ORIENT_DETAIL_CALL_FREE && ((std::is_same_v<T, float> && float_off_lock_first) ||
-                                 (std::is_same_v<T, double> && double_off_lock_first));
+constexpr bool off_lock_first = (std::is_same_v<T, float> && ORIENT_DETAIL_SSE2_LANES) ||
+                                (std::is_same_v<T, double> && !ORIENT_DETAIL_LOCK_TEST_FIRST);
 
 /// atan2 of the middle angle's (y, x) and the off-lock a1 = arg((a + ib)(c − id)) and
 /// a3 = arg((a + ib)(c + id)), as [middle, a1, a3]: float on the lanes of one SSE2
@@ -359,7 +312,7 @@ template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE void off_lock_angles(T my, T mx, T a, T b, T c, T d,
                                                  T (&angle)[3]) noexcept {
   const complex_parts<T> z1 = product_parts(a, b, c, -d), z3 = product_parts(a, b, c, d);
-#if defined(ORIENT_DETAIL_ATAN2_LANES)
+#if ORIENT_DETAIL_SSE2_LANES
   if constexpr (std::is_same_v<T, float>) {
     alignas(16) float lanes[4];
     _mm_store_ps(lanes, atan2_lanes(_mm_setr_ps(my, z1.im, z3.im, 0.0f),

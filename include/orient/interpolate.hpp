@@ -13,8 +13,7 @@
 #include <type_traits>
 
 #include "config.hpp"
-#include "detail/attributes.hpp"
-#include "detail/nlerp_simd.hpp"
+#include "detail/platform.hpp"
 #include "quat.hpp"
 #include "scalar.hpp"
 
@@ -256,8 +255,7 @@ quat<T> slerp_long(const quat<T>& q0, const quat<T>& q1, detail::non_deduced_t<T
 }
 
 namespace detail {
-/// nlerp for any T in plain scalar code (see nlerp below; nlerp_simd.hpp has the same
-/// formula on SIMD lanes, with the sums of four products in another order).
+/// nlerp's arithmetic (see nlerp below).
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE quat<T> nlerp_generic(const quat<T>& q0, const quat<T>& q1,
                                                   T t) noexcept {
@@ -278,16 +276,10 @@ ORIENT_DETAIL_ALWAYS_INLINE quat<T> nlerp_generic(const quat<T>& q0, const quat<
 /// the middle); cheaper. The sum is never zero for t in any range (its squared norm is at
 /// least 1/2 for unit inputs), so the result is unit and never NaN; q0 == −q1 gives q0.
 /// Inputs need not be unit (tiny and huge ones are rescaled, as by normalize; two zero
-/// inputs give the identity). NaN in, NaN out. On x86-64, float and double run on SIMD
-/// lanes (detail/nlerp_simd.hpp: fewer instructions than the scalar code; the results can
-/// differ from it in the last bit).
+/// inputs give the identity). NaN in, NaN out.
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE quat<T> nlerp(const quat<T>& q0, const quat<T>& q1,
                                           detail::non_deduced_t<T> t) noexcept {
-#if defined(ORIENT_DETAIL_NLERP_SIMD)
-  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>)
-    return detail::nlerp_simd(q0, q1, t);
-#endif
   return detail::nlerp_generic(q0, q1, t);
 }
 

@@ -11,7 +11,7 @@
 #include <type_traits>
 
 #include "config.hpp"
-#include "detail/attributes.hpp"
+#include "detail/platform.hpp"
 #include "detail/sqrt.hpp"
 #include "scalar.hpp"
 
@@ -257,12 +257,10 @@ bool is_normal_length_sq(T n2) noexcept {
   }
 }
 
-/// √x for x a positive normal number (is_normal_length_sq): the square-root instruction
-/// itself (detail/sqrt.hpp), without std::sqrt's compare and call for errno, which this
-/// caller has already ruled out.
+/// √x for x a positive normal number (is_normal_length_sq), detail/sqrt.hpp.
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE T sqrt_positive(T x) noexcept {
-  return sqrt_instruction(x);
+  return sqrt_nonneg(x);
 }
 
 /// The slow path of try_unit, kept out of line so that loops over the fast path stay as

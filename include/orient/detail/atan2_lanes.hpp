@@ -1,18 +1,16 @@
 #pragma once
-/// trig.hpp's float atan2 on the four float lanes of SSE2 (every x86-64 CPU), for
+/// Private: trig.hpp's float atan2 on the four float lanes of SSE2 (every x86-64 CPU;
+/// detail/platform.hpp, exception 1), for
 /// to_euler and to_rpy: one conversion takes three atan2 (the middle angle and the two
 /// complex arguments), which run here together, each lane with the scalar function's
 /// operations in its order and its selects as bit masks. Without fused multiply-adds (SSE2
 /// has none, and then neither has the scalar code) each lane is the scalar result to the
 /// bit; with them, the scalar code's contractions may round differently, within its bound.
-/// Only where float arithmetic itself is SSE2's (__SSE2_MATH__: every x86-64 build; not
-/// 32-bit x87 code, whose scalar results differ).
 
-#include "attributes.hpp"
+#include "platform.hpp"
 #include "trig.hpp"
 
-#if defined(__SSE2__) && defined(__SSE2_MATH__) && (defined(__GNUC__) || defined(__clang__))
-#define ORIENT_DETAIL_ATAN2_LANES 1
+#if ORIENT_DETAIL_SSE2_LANES
 #include <emmintrin.h>
 
 #include <cstddef>

@@ -1,39 +1,21 @@
 #pragma once
-/// Private: the SIMD lane types shared by batch.hpp (one conversion per lane, many at a
-/// time) and detail/euler_simd.hpp (one Euler conversion per register): f32x8 and f64x4
-/// with their arithmetic, v3 and v4 of lanes, Horner's scheme, and sin and cos of half
-/// angles on double lanes. batch.hpp adds the AVX-512 types (f32x16, f64x8) with the same
-/// operations, which the templates here find by argument-dependent lookup.
+/// Private: the AVX2 lane types of the batch kernels: f32x8 and f64x4 with their
+/// arithmetic, v3 and v4 of lanes, Horner's scheme, and sin and cos of half angles on
+/// double lanes.
 ///
-/// Every function carries ORIENT_DETAIL_AVX2: empty where the build targets AVX2 and FMA,
-/// else the target attribute, so that the rest of the program is compiled for the baseline
-/// ISA and batch.hpp runs this code only after active_batch_path() has checked the CPU.
+/// Every function carries ORIENT_DETAIL_TARGET_AVX2 (detail/platform.hpp), whatever the
+/// translation unit's -march, and the batch entry points run this code only after the CPU
+/// has said it has AVX2 and FMA (detail/cpu.hpp).
 
 #include <cstddef>
 #include <iterator>
 #include <type_traits>
 
-#include "attributes.hpp"
+#include "platform.hpp"
 #include "trig.hpp"
 
-#if (defined(__x86_64__) || defined(_M_X64)) && (defined(__GNUC__) || defined(__clang__))
-#define ORIENT_DETAIL_HAS_AVX2_PATH 1
+#if ORIENT_DETAIL_BATCH_SIMD
 #include <immintrin.h>
-#else
-#define ORIENT_DETAIL_HAS_AVX2_PATH 0
-#endif
-#if ORIENT_DETAIL_HAS_AVX2_PATH && defined(__AVX512F__) && defined(__AVX2__) && defined(__FMA__)
-#define ORIENT_DETAIL_HAS_AVX512_PATH 1
-#else
-#define ORIENT_DETAIL_HAS_AVX512_PATH 0
-#endif
-
-#if ORIENT_DETAIL_HAS_AVX2_PATH
-#if defined(__AVX2__) && defined(__FMA__)
-#define ORIENT_DETAIL_AVX2
-#else
-#define ORIENT_DETAIL_AVX2 __attribute__((target("avx2,fma")))
-#endif
 
 namespace orient::detail::batch {
 
@@ -65,53 +47,53 @@ struct tag {
 };
 
 // float lanes
-ORIENT_DETAIL_AVX2 inline f32x8 splat(float a, f32x8) noexcept { return {_mm256_set1_ps(a)}; }
-ORIENT_DETAIL_AVX2 inline f32x8 load(const float* p, f32x8) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f32x8 splat(float a, f32x8) noexcept { return {_mm256_set1_ps(a)}; }
+ORIENT_DETAIL_TARGET_AVX2 inline f32x8 load(const float* p, f32x8) noexcept {
   return {_mm256_loadu_ps(p)};
 }
-ORIENT_DETAIL_AVX2 inline void store(float* p, f32x8 a) noexcept { _mm256_storeu_ps(p, a.v); }
-ORIENT_DETAIL_AVX2 inline f32x8 operator+(f32x8 a, f32x8 b) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline void store(float* p, f32x8 a) noexcept { _mm256_storeu_ps(p, a.v); }
+ORIENT_DETAIL_TARGET_AVX2 inline f32x8 operator+(f32x8 a, f32x8 b) noexcept {
   return {_mm256_add_ps(a.v, b.v)};
 }
-ORIENT_DETAIL_AVX2 inline f32x8 operator-(f32x8 a, f32x8 b) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f32x8 operator-(f32x8 a, f32x8 b) noexcept {
   return {_mm256_sub_ps(a.v, b.v)};
 }
-ORIENT_DETAIL_AVX2 inline f32x8 operator*(f32x8 a, f32x8 b) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f32x8 operator*(f32x8 a, f32x8 b) noexcept {
   return {_mm256_mul_ps(a.v, b.v)};
 }
-ORIENT_DETAIL_AVX2 inline f32x8 operator/(f32x8 a, f32x8 b) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f32x8 operator/(f32x8 a, f32x8 b) noexcept {
   return {_mm256_div_ps(a.v, b.v)};
 }
 /// a * b + c, one rounding.
-ORIENT_DETAIL_AVX2 inline f32x8 fma(f32x8 a, f32x8 b, f32x8 c) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f32x8 fma(f32x8 a, f32x8 b, f32x8 c) noexcept {
   return {_mm256_fmadd_ps(a.v, b.v, c.v)};
 }
 /// a * b − c, one rounding.
-ORIENT_DETAIL_AVX2 inline f32x8 fms(f32x8 a, f32x8 b, f32x8 c) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f32x8 fms(f32x8 a, f32x8 b, f32x8 c) noexcept {
   return {_mm256_fmsub_ps(a.v, b.v, c.v)};
 }
-ORIENT_DETAIL_AVX2 inline f32x8 sqrt(f32x8 a) noexcept { return {_mm256_sqrt_ps(a.v)}; }
+ORIENT_DETAIL_TARGET_AVX2 inline f32x8 sqrt(f32x8 a) noexcept { return {_mm256_sqrt_ps(a.v)}; }
 /// −1 where d < 0 (strictly; −0 and NaN give +1), else +1, as a sign mask to xor with.
-ORIENT_DETAIL_AVX2 inline f32x8 sign_mask_if_negative(f32x8 d) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f32x8 sign_mask_if_negative(f32x8 d) noexcept {
   return {
       _mm256_and_ps(_mm256_cmp_ps(d.v, _mm256_setzero_ps(), _CMP_LT_OQ), _mm256_set1_ps(-0.0f))};
 }
-ORIENT_DETAIL_AVX2 inline f32x8 flip(f32x8 a, f32x8 mask) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f32x8 flip(f32x8 a, f32x8 mask) noexcept {
   return {_mm256_xor_ps(a.v, mask.v)};
 }
 /// a > b ? x : y per lane.
-ORIENT_DETAIL_AVX2 inline f32x8 select_gt(f32x8 a, f32x8 b, f32x8 x, f32x8 y) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f32x8 select_gt(f32x8 a, f32x8 b, f32x8 x, f32x8 y) noexcept {
   return {_mm256_blendv_ps(y.v, x.v, _mm256_cmp_ps(a.v, b.v, _CMP_GT_OQ))};
 }
 /// a >= b ? x : y per lane (y where either is NaN, as the scalar comparison).
-ORIENT_DETAIL_AVX2 inline f32x8 select_ge(f32x8 a, f32x8 b, f32x8 x, f32x8 y) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f32x8 select_ge(f32x8 a, f32x8 b, f32x8 x, f32x8 y) noexcept {
   return {_mm256_blendv_ps(y.v, x.v, _mm256_cmp_ps(a.v, b.v, _CMP_GE_OQ))};
 }
-ORIENT_DETAIL_AVX2 inline f32x8 select_eq(f32x8 a, f32x8 b, f32x8 x, f32x8 y) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f32x8 select_eq(f32x8 a, f32x8 b, f32x8 x, f32x8 y) noexcept {
   return {_mm256_blendv_ps(y.v, x.v, _mm256_cmp_ps(a.v, b.v, _CMP_EQ_OQ))};
 }
 /// True when every lane of t is in [0, 1] (NaN is not).
-ORIENT_DETAIL_AVX2 inline bool all_unit_interval(f32x8 t) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline bool all_unit_interval(f32x8 t) noexcept {
   const __m256 in = _mm256_and_ps(_mm256_cmp_ps(t.v, _mm256_setzero_ps(), _CMP_GE_OQ),
                                   _mm256_cmp_ps(t.v, _mm256_set1_ps(1.0f), _CMP_LE_OQ));
   return _mm256_movemask_ps(in) == 0xff;
@@ -119,56 +101,56 @@ ORIENT_DETAIL_AVX2 inline bool all_unit_interval(f32x8 t) noexcept {
 
 /// The value as it is, opaque to the optimizer: a product passed through here is rounded
 /// on its own and never fused into the next add (FMA contraction).
-ORIENT_DETAIL_AVX2 inline f32x8 rounded(f32x8 a) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f32x8 rounded(f32x8 a) noexcept {
   __asm__("" : "+x"(a.v));
   return a;
 }
 
 // double lanes
-ORIENT_DETAIL_AVX2 inline f64x4 rounded(f64x4 a) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f64x4 rounded(f64x4 a) noexcept {
   __asm__("" : "+x"(a.v));
   return a;
 }
-ORIENT_DETAIL_AVX2 inline f64x4 splat(double a, f64x4) noexcept { return {_mm256_set1_pd(a)}; }
-ORIENT_DETAIL_AVX2 inline f64x4 load(const double* p, f64x4) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f64x4 splat(double a, f64x4) noexcept { return {_mm256_set1_pd(a)}; }
+ORIENT_DETAIL_TARGET_AVX2 inline f64x4 load(const double* p, f64x4) noexcept {
   return {_mm256_loadu_pd(p)};
 }
-ORIENT_DETAIL_AVX2 inline void store(double* p, f64x4 a) noexcept { _mm256_storeu_pd(p, a.v); }
-ORIENT_DETAIL_AVX2 inline f64x4 operator+(f64x4 a, f64x4 b) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline void store(double* p, f64x4 a) noexcept { _mm256_storeu_pd(p, a.v); }
+ORIENT_DETAIL_TARGET_AVX2 inline f64x4 operator+(f64x4 a, f64x4 b) noexcept {
   return {_mm256_add_pd(a.v, b.v)};
 }
-ORIENT_DETAIL_AVX2 inline f64x4 operator-(f64x4 a, f64x4 b) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f64x4 operator-(f64x4 a, f64x4 b) noexcept {
   return {_mm256_sub_pd(a.v, b.v)};
 }
-ORIENT_DETAIL_AVX2 inline f64x4 operator*(f64x4 a, f64x4 b) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f64x4 operator*(f64x4 a, f64x4 b) noexcept {
   return {_mm256_mul_pd(a.v, b.v)};
 }
-ORIENT_DETAIL_AVX2 inline f64x4 operator/(f64x4 a, f64x4 b) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f64x4 operator/(f64x4 a, f64x4 b) noexcept {
   return {_mm256_div_pd(a.v, b.v)};
 }
-ORIENT_DETAIL_AVX2 inline f64x4 fma(f64x4 a, f64x4 b, f64x4 c) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f64x4 fma(f64x4 a, f64x4 b, f64x4 c) noexcept {
   return {_mm256_fmadd_pd(a.v, b.v, c.v)};
 }
-ORIENT_DETAIL_AVX2 inline f64x4 fms(f64x4 a, f64x4 b, f64x4 c) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f64x4 fms(f64x4 a, f64x4 b, f64x4 c) noexcept {
   return {_mm256_fmsub_pd(a.v, b.v, c.v)};
 }
-ORIENT_DETAIL_AVX2 inline f64x4 sqrt(f64x4 a) noexcept { return {_mm256_sqrt_pd(a.v)}; }
-ORIENT_DETAIL_AVX2 inline f64x4 sign_mask_if_negative(f64x4 d) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f64x4 sqrt(f64x4 a) noexcept { return {_mm256_sqrt_pd(a.v)}; }
+ORIENT_DETAIL_TARGET_AVX2 inline f64x4 sign_mask_if_negative(f64x4 d) noexcept {
   return {_mm256_and_pd(_mm256_cmp_pd(d.v, _mm256_setzero_pd(), _CMP_LT_OQ), _mm256_set1_pd(-0.0))};
 }
-ORIENT_DETAIL_AVX2 inline f64x4 flip(f64x4 a, f64x4 mask) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f64x4 flip(f64x4 a, f64x4 mask) noexcept {
   return {_mm256_xor_pd(a.v, mask.v)};
 }
-ORIENT_DETAIL_AVX2 inline f64x4 select_gt(f64x4 a, f64x4 b, f64x4 x, f64x4 y) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f64x4 select_gt(f64x4 a, f64x4 b, f64x4 x, f64x4 y) noexcept {
   return {_mm256_blendv_pd(y.v, x.v, _mm256_cmp_pd(a.v, b.v, _CMP_GT_OQ))};
 }
-ORIENT_DETAIL_AVX2 inline f64x4 select_ge(f64x4 a, f64x4 b, f64x4 x, f64x4 y) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f64x4 select_ge(f64x4 a, f64x4 b, f64x4 x, f64x4 y) noexcept {
   return {_mm256_blendv_pd(y.v, x.v, _mm256_cmp_pd(a.v, b.v, _CMP_GE_OQ))};
 }
-ORIENT_DETAIL_AVX2 inline f64x4 select_eq(f64x4 a, f64x4 b, f64x4 x, f64x4 y) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f64x4 select_eq(f64x4 a, f64x4 b, f64x4 x, f64x4 y) noexcept {
   return {_mm256_blendv_pd(y.v, x.v, _mm256_cmp_pd(a.v, b.v, _CMP_EQ_OQ))};
 }
-ORIENT_DETAIL_AVX2 inline bool all_unit_interval(f64x4 t) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline bool all_unit_interval(f64x4 t) noexcept {
   const __m256d in = _mm256_and_pd(_mm256_cmp_pd(t.v, _mm256_setzero_pd(), _CMP_GE_OQ),
                                    _mm256_cmp_pd(t.v, _mm256_set1_pd(1.0), _CMP_LE_OQ));
   return _mm256_movemask_pd(in) == 0xf;
@@ -186,7 +168,7 @@ struct v4 {
 /// c[0] u^(n−1) + ... + c[n−1] on lanes (Horner), the coefficients converted to the lanes'
 /// type (float coefficients are exact in double lanes). With m < n, the first m only.
 template <std::size_t m = 0, class T, std::size_t n, class V>
-ORIENT_DETAIL_AVX2 inline V horner_lanes(const T (&c)[n], V u) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline V horner_lanes(const T (&c)[n], V u) noexcept {
   constexpr std::size_t used = m == 0 ? n : m;
   static_assert(used >= 1 && used <= n);
   using S = typename V::scalar;
@@ -196,19 +178,19 @@ ORIENT_DETAIL_AVX2 inline V horner_lanes(const T (&c)[n], V u) noexcept {
 }
 
 /// Double-lane helpers of sincos_half.
-ORIENT_DETAIL_AVX2 inline f64x4 fnma(f64x4 a, f64x4 b, f64x4 c) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f64x4 fnma(f64x4 a, f64x4 b, f64x4 c) noexcept {
   return {_mm256_fnmadd_pd(a.v, b.v, c.v)};
 }
-ORIENT_DETAIL_AVX2 inline f64x4 sign_of(f64x4 a) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f64x4 sign_of(f64x4 a) noexcept {
   return {_mm256_and_pd(a.v, _mm256_set1_pd(-0.0))};
 }
-ORIENT_DETAIL_AVX2 inline f64x4 bit_or(f64x4 a, f64x4 b) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline f64x4 bit_or(f64x4 a, f64x4 b) noexcept {
   return {_mm256_or_pd(a.v, b.v)};
 }
 /// sin and cos of x from those of the reduced argument, sr and cr, and the quadrant k mod 4
-/// in the low bits of `shifted`: bit 0 swaps them, bit 1 negates sin, bit 1 of k + 1 cos.
-ORIENT_DETAIL_AVX2 inline void to_quadrant(f64x4 shifted, f64x4& s, f64x4& c) noexcept {
-  const __m256i q = _mm256_castpd_si256(shifted.v);
+/// in the low bits of the 64-bit lanes of k: bit 0 swaps them, bit 1 negates sin, bit 1 of
+/// k + 1 cos.
+ORIENT_DETAIL_TARGET_AVX2 inline void to_quadrant(__m256i q, f64x4& s, f64x4& c) noexcept {
   const __m256d odd = _mm256_castsi256_pd(_mm256_slli_epi64(q, 63));
   const __m256d sign = _mm256_set1_pd(-0.0);
   const __m256d s_neg = _mm256_and_pd(_mm256_castsi256_pd(_mm256_slli_epi64(q, 62)), sign);
@@ -227,11 +209,11 @@ struct sc_lanes {
 /// T: trig.hpp's sincos_reduced of double lane-wise (float's polynomials are short and far
 /// more accurate than a float result needs).
 template <class T, class D>
-ORIENT_DETAIL_AVX2 inline sc_lanes<D> sincos_half(D x) noexcept {
+ORIENT_DETAIL_TARGET_AVX2 inline sc_lanes<D> sincos_half(D x) noexcept {
   using P = trig_poly<double>;
-  const D magic = splat(P::round_magic, D{});
-  const D shifted = fma(x, splat(0.636619772367581343075535053490057448, D{}), magic);
-  const D k = shifted - magic;
+  // k = round(2x/π) (to nearest even) by a conversion, which -ffast-math cannot fold away.
+  const __m128i n = _mm256_cvtpd_epi32((x * splat(0.636619772367581343075535053490057448, D{})).v);
+  const D k{_mm256_cvtepi32_pd(n)};
   D r = fnma(k, splat(P::pio2_1, D{}), x);  // exact
   r = fnma(k, splat(P::pio2_2, D{}), r);    // exact
   r = fnma(k, splat(P::pio2_3, D{}), r);    // in [−π/4, π/4] + tiny
@@ -261,9 +243,9 @@ ORIENT_DETAIL_AVX2 inline sc_lanes<D> sincos_half(D x) noexcept {
   } else {
     c = horner_lanes(trig_poly<T>::cos_c, u);
   }
-  to_quadrant(shifted, s, c);
+  to_quadrant(_mm256_cvtepi32_epi64(n), s, c);
   return {s, c};
 }
 
 }  // namespace orient::detail::batch
-#endif  // ORIENT_DETAIL_HAS_AVX2_PATH
+#endif  // ORIENT_DETAIL_BATCH_SIMD

@@ -1,21 +1,19 @@
 #pragma once
-/// Private: the square-root instruction itself, for float and double where the compiler
-/// has the x86 builtins (g++ and clang++ with SSE2), else std::sqrt. Its value is
-/// std::sqrt's for every x (NaN for x < 0); what it leaves out is errno, which std::sqrt
-/// must set for x < 0, so compilers put a compare and a library call beside the
-/// instruction. clang++ lowers the builtin to its plain square root, which a loop around it
-/// can vectorize; g++ keeps it as the one instruction.
+/// Private: √x for x ≥ 0 (or NaN), std::sqrt's value. On x86-64 with g++ or clang++
+/// (ORIENT_DETAIL_SQRT_BUILTIN) the square-root instruction itself: std::sqrt must also set
+/// errno for x < 0, so compilers put a compare and a library call beside the instruction,
+/// which keeps clang++'s loops from vectorizing. Elsewhere std::sqrt.
 
 #include <cmath>
 #include <type_traits>
 
-#include "attributes.hpp"
+#include "platform.hpp"
 
 namespace orient::detail {
 
 template <class T>
-ORIENT_DETAIL_ALWAYS_INLINE T sqrt_instruction(T x) noexcept {
-#if (defined(__GNUC__) || defined(__clang__)) && defined(__SSE2__)
+ORIENT_DETAIL_ALWAYS_INLINE T sqrt_nonneg(T x) noexcept {
+#if ORIENT_DETAIL_SQRT_BUILTIN
   if constexpr (std::is_same_v<T, float>) {
     typedef float f4 __attribute__((vector_size(16)));
     const f4 v = {x, 0.0f, 0.0f, 0.0f};
@@ -24,12 +22,9 @@ ORIENT_DETAIL_ALWAYS_INLINE T sqrt_instruction(T x) noexcept {
     typedef double d2 __attribute__((vector_size(16)));
     const d2 v = {x, 0.0};
     return __builtin_ia32_sqrtsd(v)[0];
-  } else {
-    return std::sqrt(x);
   }
-#else
-  return std::sqrt(x);
 #endif
+  return std::sqrt(x);
 }
 
 }  // namespace orient::detail
