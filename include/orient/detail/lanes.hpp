@@ -47,11 +47,15 @@ struct tag {
 };
 
 // float lanes
-ORIENT_DETAIL_TARGET_AVX2 inline f32x8 splat(float a, f32x8) noexcept { return {_mm256_set1_ps(a)}; }
+ORIENT_DETAIL_TARGET_AVX2 inline f32x8 splat(float a, f32x8) noexcept {
+  return {_mm256_set1_ps(a)};
+}
 ORIENT_DETAIL_TARGET_AVX2 inline f32x8 load(const float* p, f32x8) noexcept {
   return {_mm256_loadu_ps(p)};
 }
-ORIENT_DETAIL_TARGET_AVX2 inline void store(float* p, f32x8 a) noexcept { _mm256_storeu_ps(p, a.v); }
+ORIENT_DETAIL_TARGET_AVX2 inline void store(float* p, f32x8 a) noexcept {
+  _mm256_storeu_ps(p, a.v);
+}
 ORIENT_DETAIL_TARGET_AVX2 inline f32x8 operator+(f32x8 a, f32x8 b) noexcept {
   return {_mm256_add_ps(a.v, b.v)};
 }
@@ -111,11 +115,15 @@ ORIENT_DETAIL_TARGET_AVX2 inline f64x4 rounded(f64x4 a) noexcept {
   __asm__("" : "+x"(a.v));
   return a;
 }
-ORIENT_DETAIL_TARGET_AVX2 inline f64x4 splat(double a, f64x4) noexcept { return {_mm256_set1_pd(a)}; }
+ORIENT_DETAIL_TARGET_AVX2 inline f64x4 splat(double a, f64x4) noexcept {
+  return {_mm256_set1_pd(a)};
+}
 ORIENT_DETAIL_TARGET_AVX2 inline f64x4 load(const double* p, f64x4) noexcept {
   return {_mm256_loadu_pd(p)};
 }
-ORIENT_DETAIL_TARGET_AVX2 inline void store(double* p, f64x4 a) noexcept { _mm256_storeu_pd(p, a.v); }
+ORIENT_DETAIL_TARGET_AVX2 inline void store(double* p, f64x4 a) noexcept {
+  _mm256_storeu_pd(p, a.v);
+}
 ORIENT_DETAIL_TARGET_AVX2 inline f64x4 operator+(f64x4 a, f64x4 b) noexcept {
   return {_mm256_add_pd(a.v, b.v)};
 }
