@@ -227,8 +227,7 @@ quat<T> great_circle(const quat<T>& a, const quat<T>& b, T t) noexcept {
 template <class T>
 quat<T> slerp(const quat<T>& q0, const quat<T>& q1, detail::non_deduced_t<T> t) noexcept {
   using C = detail::interp_t<T>;
-  ORIENT_ASSERT(!(std::fabs(norm_sq(q0) - T(1)) > T(1e-3)) &&
-                !(std::fabs(norm_sq(q1) - T(1)) > T(1e-3)) &&
+  ORIENT_ASSERT(detail::unit_or_nan(q0) && detail::unit_or_nan(q1) &&
                 "orient::slerp: q0 and q1 must be unit quaternions");
   const detail::quat4<C> p = detail::widen<C>(q0), q = detail::widen<C>(q1);
   const C d = detail::dot4(p, q);
@@ -248,8 +247,7 @@ quat<T> slerp(const quat<T>& q0, const quat<T>& q1, detail::non_deduced_t<T> t) 
 /// determined (it is ill-conditioned), but the result stays unit and never NaN.
 template <class T>
 quat<T> slerp_long(const quat<T>& q0, const quat<T>& q1, detail::non_deduced_t<T> t) noexcept {
-  ORIENT_ASSERT(!(std::fabs(norm_sq(q0) - T(1)) > T(1e-3)) &&
-                !(std::fabs(norm_sq(q1) - T(1)) > T(1e-3)) &&
+  ORIENT_ASSERT(detail::unit_or_nan(q0) && detail::unit_or_nan(q1) &&
                 "orient::slerp_long: q0 and q1 must be unit quaternions");
   return detail::great_circle(q0, dot(q0, q1) >= T(0) ? -q1 : q1, t);
 }

@@ -7,6 +7,8 @@
 /// q2 * q1 applies q1 first, then q2 (08-64). q * v rotates v (unit q).
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <type_traits>
@@ -149,6 +151,24 @@ template <class T>
 constexpr quat<T> conjugate(const quat<T>& q) noexcept {
   return quat<T>::from_xyzw(-q.x, -q.y, -q.z, q.w);
 }
+
+namespace detail {
+/// Whether q passes the unit-norm precondition check (|q|² within 1e-3 of 1), NaN
+/// included: NaN in gives NaN out, not an assertion. The NaN test reads the bits, so it
+/// holds under -ffinite-math-only too, where std::isnan may be folded to false.
+template <class T>
+bool unit_or_nan(const quat<T>& q) noexcept {
+  const T n2 = norm_sq(q);
+  if constexpr (std::numeric_limits<T>::is_iec559 && (sizeof(T) == 4 || sizeof(T) == 8)) {
+    using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+    U bits;
+    std::memcpy(&bits, &n2, sizeof bits);
+    const U exponent = sizeof(T) == 4 ? U(0x7f800000u) : U(0x7ff0000000000000u);
+    if ((bits & exponent) == exponent) return true;  // NaN or infinity
+  }
+  return !(std::fabs(n2 - T(1)) > T(1e-3));
+}
+}  // namespace detail
 
 namespace detail {
 template <class T>

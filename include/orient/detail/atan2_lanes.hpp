@@ -8,6 +8,7 @@
 /// bit; with them, the scalar code's contractions may round differently, within its bound.
 
 #include "platform.hpp"
+#include "sse2_bits.hpp"
 #include "trig.hpp"
 
 #if ORIENT_DETAIL_SSE2_LANES
@@ -26,7 +27,7 @@ ORIENT_DETAIL_ALWAYS_INLINE __m128 select_lanes(__m128 mask, __m128 a, __m128 b)
 /// rules (atan2(±0, +0) = ±0, atan2(±0, −0) = ±π); NaN in, NaN out.
 ORIENT_DETAIL_ALWAYS_INLINE __m128 atan2_lanes(__m128 y, __m128 x) noexcept {
   using P = trig_poly<float>;
-  const __m128 sign = _mm_set1_ps(-0.0f);
+  const __m128 sign = sse_sign_bits();
   const __m128 ax = _mm_andnot_ps(sign, x), ay = _mm_andnot_ps(sign, y);
   const __m128 swap = _mm_cmpgt_ps(ay, ax);
   const __m128 mn = select_lanes(swap, ax, ay), mx = select_lanes(swap, ay, ax);

@@ -3,6 +3,7 @@
 /// a time).
 
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 
 #include "../euler.hpp"
@@ -22,7 +23,7 @@ namespace orient::detail::batch {
 
 /// Double lanes: all |a| ≤ limit (false for NaN).
 ORIENT_DETAIL_TARGET_AVX2 inline bool all_within(f64x4 a, double limit) noexcept {
-  const __m256d m = _mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v);
+  const __m256d m = _mm256_andnot_pd(_mm256_castsi256_pd(_mm256_set1_epi64x(INT64_MIN)), a.v);
   return _mm256_movemask_pd(_mm256_cmp_pd(m, _mm256_set1_pd(limit), _CMP_LE_OQ)) == 0xf;
 }
 /// The double lanes that hold a float lane type's values, two registers per one.
@@ -60,7 +61,8 @@ ORIENT_DETAIL_TARGET_AVX2 inline v4<D> extrinsic_lanes(const sc_lanes<D>& h1, co
   p[3] = h2.c * h1.c;
   p[I] = h2.c * h1.s;
   p[J] = h1.c * h2.s;
-  p[M] = cyclic ? flip(h2.s * h1.s, splat(-0.0, D{})) : h2.s * h1.s;
+  p[M] = cyclic ? flip(h2.s * h1.s, D{_mm256_castsi256_pd(_mm256_set1_epi64x(INT64_MIN))})
+                : h2.s * h1.s;
   const D c3 = h3.c, s3 = h3.s;
   D q[4];
   q[3] = fms(c3, p[3], s3 * p[K]);

@@ -12,6 +12,7 @@
 
 #include "../quat.hpp"
 #include "platform.hpp"
+#include "sse2_bits.hpp"
 #include "trig.hpp"
 
 #if ORIENT_DETAIL_SSE2_LANES
@@ -48,12 +49,6 @@ struct euler_product_lanes {
   static constexpr int s3_sign = (1 << K1) | 8;
 };
 
-/// −0.0f in the lanes whose bit is set in mask, else +0.0f (for xor).
-ORIENT_DETAIL_ALWAYS_INLINE __m128 sse_sign_lanes(int mask) noexcept {
-  return _mm_setr_ps((mask & 1) != 0 ? -0.0f : 0.0f, (mask & 2) != 0 ? -0.0f : 0.0f,
-                     (mask & 4) != 0 ? -0.0f : 0.0f, (mask & 8) != 0 ? -0.0f : 0.0f);
-}
-
 /// c[0] u^(m−1) + ... + c[m−1] lane-wise, eval_poly's Horner steps (m = 0: all of c).
 template <std::size_t m = 0, std::size_t n>
 ORIENT_DETAIL_ALWAYS_INLINE __m128 sse_poly(const float (&c)[n], __m128 u) noexcept {
@@ -70,7 +65,7 @@ ORIENT_DETAIL_ALWAYS_INLINE bool extrinsic_to_quat_sse2(float a1, float a2, floa
                                                         quat<float>& q) noexcept {
   using P = trig_poly<float>;
   const __m128 x = _mm_mul_ps(_mm_setr_ps(a1, a2, a3, 0.0f), _mm_set1_ps(0.5f));
-  const __m128 sign = _mm_set1_ps(-0.0f);
+  const __m128 sign = sse_sign_bits();
   const __m128 in_range = _mm_cmple_ps(_mm_andnot_ps(sign, x), _mm_set1_ps(P::reduce_limit));
   if (ORIENT_DETAIL_UNLIKELY(_mm_movemask_ps(in_range) != 0xF)) return false;
   // sincos_reduced: n = round(2x/π), halves away from zero, by a conversion (round_to_int);
@@ -80,8 +75,8 @@ ORIENT_DETAIL_ALWAYS_INLINE bool extrinsic_to_quat_sse2(float a1, float a2, floa
   const __m128 half = _mm_or_ps(_mm_set1_ps(0.5f), _mm_and_ps(y, sign));
   const __m128i kq = _mm_cvttps_epi32(_mm_add_ps(y, half));
   const __m128 k = _mm_cvtepi32_ps(kq);
-  __m128 r = _mm_sub_ps(x, _mm_mul_ps(k, _mm_set1_ps(P::pio2_1)));
-  r = _mm_sub_ps(r, _mm_mul_ps(k, _mm_set1_ps(P::pio2_2)));
+  __m128 r = sse_in_order(_mm_sub_ps(x, _mm_mul_ps(k, _mm_set1_ps(P::pio2_1))));
+  r = sse_in_order(_mm_sub_ps(r, _mm_mul_ps(k, _mm_set1_ps(P::pio2_2))));
   r = _mm_sub_ps(r, _mm_mul_ps(k, _mm_set1_ps(P::pio2_3)));
   // sincos_quadrant: sin r = r + r u Q(u) with r's sign bit put back, cos r = C(u).
   const __m128 u = _mm_mul_ps(r, r);

@@ -3,11 +3,13 @@
 /// arithmetic, v3 and v4 of lanes, Horner's scheme, and sin and cos of half angles on
 /// double lanes.
 ///
-/// Every function carries ORIENT_DETAIL_TARGET_AVX2 (detail/platform.hpp), whatever the
-/// translation unit's -march, and the batch entry points run this code only after the CPU
-/// has said it has AVX2 and FMA (detail/cpu.hpp).
+/// Sign bits are built from integers (a -0.0 constant may be folded to +0.0 under
+/// -fno-signed-zeros). Every function carries ORIENT_DETAIL_TARGET_AVX2 (detail/platform.hpp),
+/// whatever the translation unit's -march, and the batch entry points run this code only after the
+/// CPU has said it has AVX2 and FMA (detail/cpu.hpp).
 
 #include <cstddef>
+#include <cstdint>
 #include <iterator>
 #include <type_traits>
 
@@ -79,8 +81,8 @@ ORIENT_DETAIL_TARGET_AVX2 inline f32x8 fms(f32x8 a, f32x8 b, f32x8 c) noexcept {
 ORIENT_DETAIL_TARGET_AVX2 inline f32x8 sqrt(f32x8 a) noexcept { return {_mm256_sqrt_ps(a.v)}; }
 /// −1 where d < 0 (strictly; −0 and NaN give +1), else +1, as a sign mask to xor with.
 ORIENT_DETAIL_TARGET_AVX2 inline f32x8 sign_mask_if_negative(f32x8 d) noexcept {
-  return {
-      _mm256_and_ps(_mm256_cmp_ps(d.v, _mm256_setzero_ps(), _CMP_LT_OQ), _mm256_set1_ps(-0.0f))};
+  return {_mm256_and_ps(_mm256_cmp_ps(d.v, _mm256_setzero_ps(), _CMP_LT_OQ),
+                        _mm256_castsi256_ps(_mm256_set1_epi32(INT32_MIN)))};
 }
 ORIENT_DETAIL_TARGET_AVX2 inline f32x8 flip(f32x8 a, f32x8 mask) noexcept {
   return {_mm256_xor_ps(a.v, mask.v)};
@@ -144,7 +146,8 @@ ORIENT_DETAIL_TARGET_AVX2 inline f64x4 fms(f64x4 a, f64x4 b, f64x4 c) noexcept {
 }
 ORIENT_DETAIL_TARGET_AVX2 inline f64x4 sqrt(f64x4 a) noexcept { return {_mm256_sqrt_pd(a.v)}; }
 ORIENT_DETAIL_TARGET_AVX2 inline f64x4 sign_mask_if_negative(f64x4 d) noexcept {
-  return {_mm256_and_pd(_mm256_cmp_pd(d.v, _mm256_setzero_pd(), _CMP_LT_OQ), _mm256_set1_pd(-0.0))};
+  return {_mm256_and_pd(_mm256_cmp_pd(d.v, _mm256_setzero_pd(), _CMP_LT_OQ),
+                        _mm256_castsi256_pd(_mm256_set1_epi64x(INT64_MIN)))};
 }
 ORIENT_DETAIL_TARGET_AVX2 inline f64x4 flip(f64x4 a, f64x4 mask) noexcept {
   return {_mm256_xor_pd(a.v, mask.v)};
@@ -190,7 +193,7 @@ ORIENT_DETAIL_TARGET_AVX2 inline f64x4 fnma(f64x4 a, f64x4 b, f64x4 c) noexcept 
   return {_mm256_fnmadd_pd(a.v, b.v, c.v)};
 }
 ORIENT_DETAIL_TARGET_AVX2 inline f64x4 sign_of(f64x4 a) noexcept {
-  return {_mm256_and_pd(a.v, _mm256_set1_pd(-0.0))};
+  return {_mm256_and_pd(a.v, _mm256_castsi256_pd(_mm256_set1_epi64x(INT64_MIN)))};
 }
 ORIENT_DETAIL_TARGET_AVX2 inline f64x4 bit_or(f64x4 a, f64x4 b) noexcept {
   return {_mm256_or_pd(a.v, b.v)};
@@ -200,7 +203,7 @@ ORIENT_DETAIL_TARGET_AVX2 inline f64x4 bit_or(f64x4 a, f64x4 b) noexcept {
 /// k + 1 cos.
 ORIENT_DETAIL_TARGET_AVX2 inline void to_quadrant(__m256i q, f64x4& s, f64x4& c) noexcept {
   const __m256d odd = _mm256_castsi256_pd(_mm256_slli_epi64(q, 63));
-  const __m256d sign = _mm256_set1_pd(-0.0);
+  const __m256d sign = _mm256_castsi256_pd(_mm256_set1_epi64x(INT64_MIN));
   const __m256d s_neg = _mm256_and_pd(_mm256_castsi256_pd(_mm256_slli_epi64(q, 62)), sign);
   const __m256d c_neg = _mm256_and_pd(
       _mm256_castsi256_pd(_mm256_slli_epi64(_mm256_add_epi64(q, _mm256_set1_epi64x(1)), 62)), sign);

@@ -27,10 +27,12 @@
 ///      code then vectorizes (clang++ -O3 -march=native: 0.22 of GLM's time, against 1.05
 ///      with the other order). Both orders give the same bits (tests/test_euler.cpp).
 ///
-/// Fast math (-ffast-math, -fassociative-math): no orient function relies on the order of
-/// floating-point operations for its correctness. Rounding to an integer is a conversion
-/// (never the x + magic − magic trick, which reassociation folds away), and the compensated
-/// sums only lose their last bit when reassociated. With -ffinite-math-only the compiler
+/// Fast math (-ffast-math, -fassociative-math): rounding to an integer is a conversion
+/// (never the x + magic − magic trick, which reassociation folds away), the steps of the
+/// exact argument reductions are kept in order by an optimization barrier where the
+/// compiler says it reassociates (ORIENT_DETAIL_REASSOCIATES), sign masks are built from
+/// integers (-fno-signed-zeros may fold −0.0 to +0.0), and the compensated sums only lose
+/// their last bit when reassociated. With -ffinite-math-only the compiler
 /// assumes there is no NaN or infinity, so NaN propagation cannot be promised there
 /// (ORIENT_DETAIL_FINITE_MATH says so to the tests and assertions).
 
@@ -69,6 +71,21 @@
 #define ORIENT_DETAIL_TARGET_AVX2 __attribute__((target("avx2,fma")))
 #define ORIENT_DETAIL_TARGET_AVX512 \
   __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw,avx2,fma")))
+#endif
+
+// -ffast-math / -fassociative-math (g++ says so with __ASSOCIATIVE_MATH__, clang++ with
+// __FAST_MATH__ only): the compiler may reorder sums, which would fold an exact argument
+// reduction away; detail::in_order keeps its steps apart there (detail/trig.hpp).
+#if defined(__FAST_MATH__) || defined(__ASSOCIATIVE_MATH__)
+#define ORIENT_DETAIL_REASSOCIATES 1
+#else
+#define ORIENT_DETAIL_REASSOCIATES 0
+#endif
+// The inline-asm constraint of a floating-point register, for that barrier.
+#if ORIENT_DETAIL_X86
+#define ORIENT_DETAIL_FP_REGISTER "+x"
+#elif ORIENT_DETAIL_GNU && defined(__aarch64__) && !defined(ORIENT_NO_INTRINSICS)
+#define ORIENT_DETAIL_FP_REGISTER "+w"
 #endif
 
 // -ffinite-math-only (part of -ffast-math): NaN and infinity are assumed away.

@@ -175,6 +175,24 @@ ORIENT_DETAIL_ALWAYS_INLINE sin_cos<T> sincos_quadrant(T r, int quadrant) noexce
   return h;
 }
 
+/// v itself, opaque to the optimizer where it may reassociate (ORIENT_DETAIL_REASSOCIATES):
+/// the steps of an exact reduction then stay in their order. Elsewhere nothing at all.
+template <class T>
+ORIENT_DETAIL_ALWAYS_INLINE T in_order(T v) noexcept {
+#if ORIENT_DETAIL_REASSOCIATES
+#if defined(ORIENT_DETAIL_FP_REGISTER)
+  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+    __asm__("" : ORIENT_DETAIL_FP_REGISTER(v));
+    return v;
+  }
+#endif
+  const volatile T kept = v;
+  return kept;
+#else
+  return v;
+#endif
+}
+
 /// round(y), halves away from zero, for |y| < 2^31: by a conversion, which -ffast-math
 /// cannot fold away (y + magic − magic, the usual trick, is reassociated to y).
 template <class T>
@@ -192,7 +210,9 @@ ORIENT_DETAIL_ALWAYS_INLINE sin_cos<T> sincos_reduced(T x) noexcept {
   using P = trig_poly<T>;
   const std::int32_t n = round_to_int(x * T(0.636619772367581343075535053490057448L));
   const T k = static_cast<T>(n);
-  const T r = ((x - k * P::pio2_1) - k * P::pio2_2) - k * P::pio2_3;  // in [−π/4, π/4]
+  const T r1 = in_order(x - k * P::pio2_1);  // exact
+  const T r2 = in_order(r1 - k * P::pio2_2);
+  const T r = r2 - k * P::pio2_3;  // in [−π/4, π/4]
   return sincos_quadrant(r, static_cast<int>(n & 3));
 }
 
