@@ -13,6 +13,7 @@
 #include <type_traits>
 
 #include "config.hpp"
+#include "detail/coefficients.hpp"
 #include "detail/platform.hpp"
 #include "quat.hpp"
 #include "scalar.hpp"
@@ -46,23 +47,20 @@ constexpr quat<T> combine(C w0, const quat4<C>& a, C w1, const quat4<C>& b) noex
                             T(w0 * a.w + w1 * b.w));
 }
 
-/// (sin(x)/x − 1)/x² for |x| ≤ π/2, as a polynomial in u = x², fitted at Chebyshev nodes
-/// (the Taylor series needs two terms more). sinc = 1 + u·Q(u) has a relative error
-/// ≤ 8.7e-17 (double kernel, degree 7) and ≤ 1.1e-10 (float kernel, run in double, degree
-/// 4), measured. Estrin's scheme: short dependency chains.
+/// (sin(x)/x − 1)/x² for |x| ≤ π/2, as a polynomial in u = x² (detail/coefficients.hpp:
+/// sinc_q_poly, Chebyshev interpolation; the Taylor series needs two terms more). sinc =
+/// 1 + u·Q(u) has a relative error ≤ 3.6e-17 (double kernel, degree 7) and ≤ 1.1e-10
+/// (float kernel, run in double, degree 4). Estrin's scheme: short dependency chains.
 template <class C, bool for_float>
 constexpr C sinc_q(C u) noexcept {
+  const auto& c = sinc_q_poly<for_float>::c;  // highest power first
   const C u2 = u * u;
   if constexpr (for_float) {
-    return (C(-1.666666666388804157235e-01) + u * C(8.333332769590058697776e-03)) +
-           u2 * ((C(-1.984108672178025545877e-04) + u * C(2.753647336384866734909e-06)) +
-                 u2 * C(-2.408037705684765553160e-08));
+    return (C(c[4]) + u * C(c[3])) + u2 * ((C(c[2]) + u * C(c[1])) + u2 * C(c[0]));
   } else {
     const C u4 = u2 * u2;
-    return ((C(-1.666666666666667388248e-01) + u * C(8.333333333334410486046e-03)) +
-            u2 * (C(-1.984126984173345440913e-04) + u * C(2.755731931143430995496e-06))) +
-           u4 * ((C(-2.505211675374141621411e-08) + u * C(1.605946190296609805062e-10)) +
-                 u2 * (C(-7.657060187702000610331e-13) + u * C(2.872887545219648598750e-15)));
+    return ((C(c[7]) + u * C(c[6])) + u2 * (C(c[5]) + u * C(c[4]))) +
+           u4 * ((C(c[3]) + u * C(c[2])) + u2 * (C(c[1]) + u * C(c[0])));
   }
 }
 
@@ -315,9 +313,9 @@ ORIENT_DETAIL_ALWAYS_INLINE constexpr T estrin(const T* c, T x) noexcept {
 /// The coefficients of slerp_fast, per type: three polynomials fitted at Chebyshev nodes
 /// (relative errors measured over their whole interval):
 /// - g: θ² = y·g(y) with y = 1 − cos θ ∈ [0, 1], that is g(y) = acos(1 − y)²/y: degree 6
-///   for float (3.4e-7), 9 otherwise (1.0e-9). An error in θ hardly moves the result (see
+///   for float (3.4e-7), 9 otherwise (1.1e-9). An error in θ hardly moves the result (see
 ///   slerp_weights), and none of its rounding is amplified near y = 0.
-/// - s: sin(x)/x as a polynomial in v = x² ∈ [0, (π/2)²]: degree 4 (6.7e-9) / 6 (7.8e-14).
+/// - s: sin(x)/x as a polynomial in v = x² ∈ [0, (π/2)²]: degree 4 (1.3e-8) / 6 (7.8e-14).
 ///   sin(sθ)/θ = s·s(s²θ²): these two weights set the point on the arc.
 /// - r: θ/sin θ as a polynomial in u = θ² ∈ [0, (π/2)²]: degree 3 (1.1e-4) / 7 (2.8e-9). It
 ///   is only the first guess of the common scale, which one Newton step then makes exact
@@ -329,31 +327,10 @@ struct slerp_fast_table {
   static constexpr int ng = low ? 7 : 10, ns = low ? 5 : 7, nr = low ? 4 : 8;
   T g[10], s[7], r[8];
   constexpr slerp_fast_table() noexcept : g(), s(), r() {
-    constexpr long double g_f[7] = {2.000000467348327081243e+00L, 3.332877356101396205783e-01L,
-                                    8.960194344185228094882e-02L, 2.448333232831942671605e-02L,
-                                    2.095220314855835470490e-02L, -9.911566464012382710356e-03L,
-                                    8.986154535520953144579e-03L};
-    constexpr long double s_f[5] = {9.999999956988090198486e-01L, -1.666665794784601202668e-01L,
-                                    8.333050170671783080724e-03L, -1.980901740867855454013e-04L,
-                                    2.605107635335784252386e-06L};
-    constexpr long double r_f[4] = {9.998939751073016726584e-01L, 1.680309529700889192134e-01L,
-                                    1.679650047906018690388e-02L, 3.588335212960176772005e-03L};
-    constexpr long double g_d[10] = {1.999999998586106741559e+00L,  3.333336154740791140358e-01L,
-                                     8.887968448478317638902e-02L,  2.868672192189366531761e-02L,
-                                     9.434337137363346673037e-03L,  6.419886281070830145536e-03L,
-                                     -3.905928315170559272929e-03L, 7.441892416069784132761e-03L,
-                                     -4.545419194925415240335e-03L, 1.656308893660707326532e-03L};
-    constexpr long double s_d[7] = {9.999999999999496512232e-01L, -1.666666666646667262425e-01L,
-                                    8.333333320358392076995e-03L, -1.984126668313761642824e-04L,
-                                    2.755695291336851377846e-06L, -2.503026820631347567754e-08L,
-                                    1.541121997280157838924e-10L};
-    constexpr long double r_d[8] = {9.999999971757937400861e-01L,  1.666668128902969810601e-01L,
-                                    1.944321231831373399548e-02L,  2.054182640836653628726e-03L,
-                                    2.039466445587108436823e-04L,  2.628962750267082286932e-05L,
-                                    -5.079220600242629803841e-10L, 6.648437942480914355695e-07L};
-    for (int i = 0; i < ng; ++i) g[i] = static_cast<T>(low ? g_f[i] : g_d[i]);
-    for (int i = 0; i < ns; ++i) s[i] = static_cast<T>(low ? s_f[i] : s_d[i]);
-    for (int i = 0; i < nr; ++i) r[i] = static_cast<T>(low ? r_f[i] : r_d[i]);
+    using P = slerp_fast_poly<std::conditional_t<low, float, T>>;
+    for (int i = 0; i < ng; ++i) g[i] = static_cast<T>(P::g[i]);
+    for (int i = 0; i < ns; ++i) s[i] = static_cast<T>(P::s[i]);
+    for (int i = 0; i < nr; ++i) r[i] = static_cast<T>(P::r[i]);
   }
 };
 template <class T>

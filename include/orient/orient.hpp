@@ -1,9 +1,10 @@
 #pragma once
 /// orient: orientation math for games and simulation. This umbrella header includes
-/// every public part; each part also has its own header.
+/// every public part except the opt-in orient/batch.hpp (the SIMD batch kernels, whose
+/// <immintrin.h> alone costs more to compile than the rest of orient). Each part also
+/// has its own header.
 
 #include "angle.hpp"
-#include "batch.hpp"
 #include "config.hpp"
 #include "convert.hpp"
 #include "direction.hpp"

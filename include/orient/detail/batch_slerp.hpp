@@ -8,6 +8,7 @@
 #include "../interpolate.hpp"
 #include "../quat.hpp"
 #include "batch_layout.hpp"
+#include "coefficients.hpp"
 #include "lanes.hpp"
 #include "platform.hpp"
 
@@ -34,30 +35,20 @@ namespace orient::detail::batch {
 // orient::slerp.
 // ---------------------------------------------------------------------------------------
 
+/// The polynomials (detail/coefficients.hpp, generated): float's atan is trig.hpp's.
 template <class T>
 struct poly;
 template <>
 struct poly<float> {
   static constexpr std::size_t atan_n = 6, sinc_n = 5;
-  static constexpr float atan_c[atan_n] = {-0.0602630522765845909882f, 0.105698288064144480716f,
-                                           -0.142395326696489745782f,  0.199981830410832056024f,
-                                           -0.33333306893048512837f,   0.99999999937122815559f};
-  static constexpr float sinc_c[sinc_n] = {0.00000260510763533478812718f,
-                                           -0.000198090174086780038002f, 0.00833305017067177324831f,
-                                           -0.166666579478460114359f, 0.99999999569880901928f};
+  static constexpr const float (&atan_c)[atan_n] = atan_poly<float>::c;
+  static constexpr const float (&sinc_c)[sinc_n] = sinc_poly<float>::c;
 };
 template <>
 struct poly<double> {
   static constexpr std::size_t atan_n = 12, sinc_n = 9;
-  static constexpr double atan_c[atan_n] = {
-      -0.0178053972054194452284, 0.037965257453865936236,   -0.0503510245660155184283,
-      0.0584687829733087252005,  -0.0666295181362919008814, 0.0769204533090222495211,
-      -0.0909089680906402707612, 0.111111107449196582369,   -0.14285714279250244942,
-      0.199999999999408914622,   -0.333333333333331211634,  0.999999999999999998737};
-  static constexpr double sinc_c[sinc_n] = {
-      2.72157494229834428263e-15, -7.64302655797163266348e-13, 1.60589408784865599308e-10,
-      -2.50521068905695195395e-8, 0.0000027557319211229606622, -0.0001984126984120867517,
-      0.00833333333333318638401,  -0.166666666666666653072,    0.999999999999999999793};
+  static constexpr const double (&atan_c)[atan_n] = batch_atan_poly<double>::c;
+  static constexpr const double (&sinc_c)[sinc_n] = sinc_poly<double>::c;
 };
 
 /// The scalar path, the lanes the kernel cannot take (t outside [0, 1]) and long double:
