@@ -339,15 +339,19 @@ TYPED_TEST(Interpolate, NlerpEndpointsSignAndCorners) {
   }
 }
 
-// The public nlerp (SIMD lanes on x86-64) against the scalar code, which other targets
-// use: within 2 ulps per component (the sums of products are added in another order), the
-// same side at dot = ±0, the careful path for tiny, huge and zero inputs, NaN in NaN out.
+// The public nlerp (float on SSE2 lanes on x86-64) against the scalar code, which other
+// targets and ORIENT_NO_INTRINSICS use: the same bits without FMA contraction (both sum the
+// products as (x + z) + (y + w)); with it, within 2 ulps per component. The same side at
+// dot = ±0, the careful path for tiny, huge and zero inputs, NaN in NaN out.
 TYPED_TEST(Interpolate, NlerpMatchesTheScalarCode) {
   using T = TypeParam;
   orient_test::rng<T> r(513);
   const long double e = orient_test::ulps(T(2));
   const auto agree = [&](const quat<T>& a, const quat<T>& b, T t) {
     const quat<T> n = orient::nlerp(a, b, t), g = orient::detail::nlerp_generic(a, b, t);
+#if !defined(__FMA__)
+    if (!orient_test::same_value(n, g)) return false;
+#endif
     return std::fabs(static_cast<long double>(n.x) - g.x) <= e &&
            std::fabs(static_cast<long double>(n.y) - g.y) <= e &&
            std::fabs(static_cast<long double>(n.z) - g.z) <= e &&

@@ -14,6 +14,7 @@
 
 #include "config.hpp"
 #include "detail/coefficients.hpp"
+#include "detail/nlerp_sse2.hpp"
 #include "detail/platform.hpp"
 #include "quat.hpp"
 #include "scalar.hpp"
@@ -251,15 +252,22 @@ quat<T> slerp_long(const quat<T>& q0, const quat<T>& q1, detail::non_deduced_t<T
 }
 
 namespace detail {
+/// The sum of the four products a.x b.x, ..., a.w b.w as (x + z) + (y + w), the order the
+/// SSE2 lanes sum them in (detail/nlerp_sse2.hpp), so both give the same bits.
+template <class T>
+constexpr T dot_pairs(const quat<T>& a, const quat<T>& b) noexcept {
+  return (a.x * b.x + a.z * b.z) + (a.y * b.y + a.w * b.w);
+}
+
 /// nlerp's arithmetic (see nlerp below).
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE quat<T> nlerp_generic(const quat<T>& q0, const quat<T>& q1,
                                                   T t) noexcept {
-  const T b = t * std::copysign(T(1), dot(q0, q1) + T(0));  // −t when dot < 0; no jump
+  const T b = t * std::copysign(T(1), dot_pairs(q0, q1) + T(0));  // −t when dot < 0; no jump
   const T a = T(1) - t;
   const quat<T> m = quat<T>::from_xyzw(a * q0.x + b * q1.x, a * q0.y + b * q1.y,
                                        a * q0.z + b * q1.z, a * q0.w + b * q1.w);
-  const T n2 = norm_sq(m);
+  const T n2 = dot_pairs(m, m);
   // normalize(m) without its zero-input assertion (m is zero only for two zero inputs,
   // which give the identity): the range test in line, the careful path out of line.
   if (is_normal_length_sq(n2)) return divide_by_length(m, n2);
@@ -272,10 +280,14 @@ ORIENT_DETAIL_ALWAYS_INLINE quat<T> nlerp_generic(const quat<T>& q0, const quat<
 /// the middle); cheaper. The sum is never zero for t in any range (its squared norm is at
 /// least 1/2 for unit inputs), so the result is unit and never NaN; q0 == −q1 gives q0.
 /// Inputs need not be unit (tiny and huge ones are rescaled, as by normalize; two zero
-/// inputs give the identity). NaN in, NaN out.
+/// inputs give the identity). NaN in, NaN out. float runs on SSE2's lanes on x86-64, with
+/// the same bits (detail/nlerp_sse2.hpp).
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE quat<T> nlerp(const quat<T>& q0, const quat<T>& q1,
                                           detail::non_deduced_t<T> t) noexcept {
+#if ORIENT_DETAIL_SSE2_LANES
+  if constexpr (std::is_same_v<T, float>) return detail::nlerp_sse2(q0, q1, t);
+#endif
   return detail::nlerp_generic(q0, q1, t);
 }
 

@@ -257,10 +257,11 @@ bool is_normal_length_sq(T n2) noexcept {
   }
 }
 
-/// √x for x a positive normal number (is_normal_length_sq), detail/sqrt.hpp.
+/// √x for x a positive normal number (is_normal_length_sq): the square-root instruction
+/// (detail/sqrt.hpp), without std::sqrt's errno, which this caller has ruled out.
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE T sqrt_positive(T x) noexcept {
-  return sqrt_nonneg(x);
+  return sqrt_instruction(x);
 }
 
 /// The slow path of try_unit, kept out of line so that loops over the fast path stay as

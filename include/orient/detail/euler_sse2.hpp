@@ -68,13 +68,13 @@ ORIENT_DETAIL_ALWAYS_INLINE bool extrinsic_to_quat_sse2(float a1, float a2, floa
   const __m128 sign = sse_sign_bits();
   const __m128 in_range = _mm_cmple_ps(_mm_andnot_ps(sign, x), _mm_set1_ps(P::reduce_limit));
   if (ORIENT_DETAIL_UNLIKELY(_mm_movemask_ps(in_range) != 0xF)) return false;
-  // sincos_reduced: n = round(2x/π), halves away from zero, by a conversion (round_to_int);
-  // r = x − n π/2 in three parts.
-  const __m128 y =
-      _mm_mul_ps(x, _mm_set1_ps(static_cast<float>(0.636619772367581343075535053490057448L)));
-  const __m128 half = _mm_or_ps(_mm_set1_ps(0.5f), _mm_and_ps(y, sign));
-  const __m128i kq = _mm_cvttps_epi32(_mm_add_ps(y, half));
-  const __m128 k = _mm_cvtepi32_ps(kq);
+  // sincos_reduced: k = round(2x/π) by the magic constant, whose low bits then hold k
+  // mod 4; r = x − k π/2 in three parts.
+  const __m128 magic = _mm_set1_ps(P::round_magic);
+  const __m128 shifted = sse_in_order(_mm_add_ps(
+      _mm_mul_ps(x, _mm_set1_ps(static_cast<float>(0.636619772367581343075535053490057448L))),
+      magic));
+  const __m128 k = _mm_sub_ps(shifted, magic);
   __m128 r = sse_in_order(_mm_sub_ps(x, _mm_mul_ps(k, _mm_set1_ps(P::pio2_1))));
   r = sse_in_order(_mm_sub_ps(r, _mm_mul_ps(k, _mm_set1_ps(P::pio2_2))));
   r = _mm_sub_ps(r, _mm_mul_ps(k, _mm_set1_ps(P::pio2_3)));
@@ -86,6 +86,7 @@ ORIENT_DETAIL_ALWAYS_INLINE bool extrinsic_to_quat_sse2(float a1, float a2, floa
   s = _mm_or_ps(s, _mm_and_ps(r, sign));
   __m128 c = sse_poly(P::cos_c, u);
   // Odd quadrants swap sin and cos; bit 1 of k negates sin, bit 1 of k + 1 cos.
+  const __m128i kq = _mm_castps_si128(shifted);
   const __m128 odd = _mm_castsi128_ps(_mm_srai_epi32(_mm_slli_epi32(kq, 31), 31));
   const __m128 swap = _mm_and_ps(_mm_xor_ps(s, c), odd);
   const __m128 s_neg = _mm_and_ps(_mm_castsi128_ps(_mm_slli_epi32(kq, 30)), sign);

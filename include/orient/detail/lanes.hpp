@@ -198,10 +198,18 @@ ORIENT_DETAIL_TARGET_AVX2 inline f64x4 sign_of(f64x4 a) noexcept {
 ORIENT_DETAIL_TARGET_AVX2 inline f64x4 bit_or(f64x4 a, f64x4 b) noexcept {
   return {_mm256_or_pd(a.v, b.v)};
 }
+/// The value as it is, opaque to the optimizer where it may reassociate (-ffast-math; as
+/// trig.hpp's in_order): x + magic − magic is not folded to x.
+ORIENT_DETAIL_TARGET_AVX2 inline f64x4 in_order(f64x4 a) noexcept {
+#if ORIENT_DETAIL_REASSOCIATES
+  __asm__("" : "+x"(a.v));
+#endif
+  return a;
+}
 /// sin and cos of x from those of the reduced argument, sr and cr, and the quadrant k mod 4
-/// in the low bits of the 64-bit lanes of k: bit 0 swaps them, bit 1 negates sin, bit 1 of
-/// k + 1 cos.
-ORIENT_DETAIL_TARGET_AVX2 inline void to_quadrant(__m256i q, f64x4& s, f64x4& c) noexcept {
+/// in the low bits of `shifted`: bit 0 swaps them, bit 1 negates sin, bit 1 of k + 1 cos.
+ORIENT_DETAIL_TARGET_AVX2 inline void to_quadrant(f64x4 shifted, f64x4& s, f64x4& c) noexcept {
+  const __m256i q = _mm256_castpd_si256(shifted.v);
   const __m256d odd = _mm256_castsi256_pd(_mm256_slli_epi64(q, 63));
   const __m256d sign = _mm256_castsi256_pd(_mm256_set1_epi64x(INT64_MIN));
   const __m256d s_neg = _mm256_and_pd(_mm256_castsi256_pd(_mm256_slli_epi64(q, 62)), sign);
@@ -222,9 +230,9 @@ struct sc_lanes {
 template <class T, class D>
 ORIENT_DETAIL_TARGET_AVX2 inline sc_lanes<D> sincos_half(D x) noexcept {
   using P = trig_poly<double>;
-  // k = round(2x/π) (to nearest even) by a conversion, which -ffast-math cannot fold away.
-  const __m128i n = _mm256_cvtpd_epi32((x * splat(0.636619772367581343075535053490057448, D{})).v);
-  const D k{_mm256_cvtepi32_pd(n)};
+  const D magic = splat(P::round_magic, D{});
+  const D shifted = in_order(fma(x, splat(0.636619772367581343075535053490057448, D{}), magic));
+  const D k = shifted - magic;
   D r = fnma(k, splat(P::pio2_1, D{}), x);  // exact
   r = fnma(k, splat(P::pio2_2, D{}), r);    // exact
   r = fnma(k, splat(P::pio2_3, D{}), r);    // in [−π/4, π/4] + tiny
@@ -254,7 +262,7 @@ ORIENT_DETAIL_TARGET_AVX2 inline sc_lanes<D> sincos_half(D x) noexcept {
   } else {
     c = horner_lanes(trig_poly<T>::cos_c, u);
   }
-  to_quadrant(_mm256_cvtepi32_epi64(n), s, c);
+  to_quadrant(shifted, s, c);
   return {s, c};
 }
 

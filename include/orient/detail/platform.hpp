@@ -17,24 +17,25 @@
 ///   README's speed table (docs/performance.md has the figures), each giving the scalar
 ///   code's bits:
 ///   1. ORIENT_DETAIL_SSE2_LANES: float Euler -> quaternion and float quaternion -> Euler
-///      take their three sin/cos or atan2 on SSE2's four float lanes (SSE2 is in every
-///      x86-64 CPU). to_quat(rpy) float 1.38 -> 0.86 of GLM's time (g++ -O2), to_rpy
-///      float 1.23 -> 0.64 (clang++ -O2).
+///      take their three sin/cos or atan2, and float nlerp its sums, on SSE2's four float
+///      lanes (SSE2 is in every x86-64 CPU). to_quat(rpy) float 1.38 -> 0.86 of GLM's time
+///      (g++ -O2), to_rpy float 1.23 -> 0.64 (clang++ -O2), nlerp float 1.18 -> 0.85
+///      (g++ -O2).
 ///   2. ORIENT_DETAIL_SQRT_BUILTIN: the square-root instruction for std::sqrt's value
-///      without its errno compare and call (to_rpy double, clang++ -O2: 53 -> 36 ns).
+///      without its errno compare and call, where the argument is known positive, and with
+///      clang++ for every non-negative one (to_rpy double, clang++ -O2: 53 -> 36 ns).
 ///   3. ORIENT_DETAIL_LOCK_TEST_FIRST: clang++ targeting AVX2 tests for gimbal lock before
 ///      its three atan2 in double quaternion -> Euler, because its loop of the branch-free
 ///      code then vectorizes (clang++ -O3 -march=native: 0.22 of GLM's time, against 1.05
 ///      with the other order). Both orders give the same bits (tests/test_euler.cpp).
 ///
-/// Fast math (-ffast-math, -fassociative-math): rounding to an integer is a conversion
-/// (never the x + magic − magic trick, which reassociation folds away), the steps of the
-/// exact argument reductions are kept in order by an optimization barrier where the
-/// compiler says it reassociates (ORIENT_DETAIL_REASSOCIATES), sign masks are built from
-/// integers (-fno-signed-zeros may fold −0.0 to +0.0), and the compensated sums only lose
-/// their last bit when reassociated. With -ffinite-math-only the compiler
-/// assumes there is no NaN or infinity, so NaN propagation cannot be promised there
-/// (ORIENT_DETAIL_FINITE_MATH says so to the tests and assertions).
+/// Fast math (-ffast-math, -fassociative-math): where the compiler says it reassociates
+/// (ORIENT_DETAIL_REASSOCIATES), an optimization barrier (detail::in_order) keeps the steps
+/// of the exact argument reductions and of the x + magic − magic rounding apart, which
+/// reassociation would fold away; sign masks are built from integers (-fno-signed-zeros may
+/// fold −0.0 to +0.0); the compensated sums only lose their last bit when reassociated. With
+/// -ffinite-math-only the compiler assumes there is no NaN or infinity, so NaN propagation cannot
+/// be promised there (ORIENT_DETAIL_FINITE_MATH says so to the tests and assertions).
 
 // g++ and clang++ (attributes, builtins, inline asm, vector extensions).
 #if defined(__GNUC__) || defined(__clang__)
@@ -57,6 +58,11 @@
 
 // Exception 2: the square-root instruction without errno (detail/sqrt.hpp).
 #define ORIENT_DETAIL_SQRT_BUILTIN ORIENT_DETAIL_X86
+#if ORIENT_DETAIL_X86 && defined(__clang__)
+#define ORIENT_DETAIL_SQRT_NONNEG_BUILTIN 1
+#else
+#define ORIENT_DETAIL_SQRT_NONNEG_BUILTIN 0
+#endif
 
 // Exception 3: double to_euler's lock test before its atan2 (euler.hpp).
 #if defined(__clang__) && defined(__AVX2__)

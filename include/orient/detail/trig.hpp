@@ -43,6 +43,7 @@ struct trig_poly<float> {
   static constexpr float pio2_2 = 4.837512969970703125e-4f;
   static constexpr float pio2_3 = 7.54978995489188216e-8f;
   static constexpr float reduce_limit = 8192.0f;
+  static constexpr float round_magic = 12582912.0f;  // 1.5 · 2^23: x + m − m rounds to integer
 };
 template <>
 struct trig_poly<double> {
@@ -58,6 +59,7 @@ struct trig_poly<double> {
   static constexpr double pio2_2 = 6.07710050630396597660e-11;
   static constexpr double pio2_3 = 2.02226624871116645580e-21;
   static constexpr double reduce_limit = 1.0e5;
+  static constexpr double round_magic = 6755399441055744.0;  // 1.5 · 2^52
 };
 
 /// c[0] u^(n−1) + ... + c[n−1] (Horner: the last step, 1 + u·(...), rounds once, which
@@ -181,13 +183,6 @@ ORIENT_DETAIL_ALWAYS_INLINE T in_order(T v) noexcept {
 #endif
 }
 
-/// round(y), halves away from zero, for |y| < 2^31: by a conversion, which -ffast-math
-/// cannot fold away (y + magic − magic, the usual trick, is reassociated to y).
-template <class T>
-ORIENT_DETAIL_ALWAYS_INLINE std::int32_t round_to_int(T y) noexcept {
-  return static_cast<std::int32_t>(y + std::copysign(T(0.5), y));
-}
-
 /// sin x and cos x by the polynomial alone: reduced by π/2 in three parts, exact for |x| up
 /// to trig_poly<T>::reduce_limit (8192 in float, 1e5 in double). Precondition:
 /// in_reduce_range(x) (so x is not NaN, whose conversion to int would be undefined).
@@ -196,12 +191,13 @@ ORIENT_DETAIL_ALWAYS_INLINE std::int32_t round_to_int(T y) noexcept {
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE sin_cos<T> sincos_reduced(T x) noexcept {
   using P = trig_poly<T>;
-  const std::int32_t n = round_to_int(x * T(0.636619772367581343075535053490057448L));
-  const T k = static_cast<T>(n);
+  // k = round(2x/π) by the magic constant (in_order keeps fast math from folding x + m − m).
+  const T k =
+      in_order(x * T(0.636619772367581343075535053490057448L) + P::round_magic) - P::round_magic;
   const T r1 = in_order(x - k * P::pio2_1);  // exact
   const T r2 = in_order(r1 - k * P::pio2_2);
   const T r = r2 - k * P::pio2_3;  // in [−π/4, π/4]
-  return sincos_quadrant(r, static_cast<int>(n & 3));
+  return sincos_quadrant(r, static_cast<int>(k) & 3);
 }
 
 /// True when sincos_reduced is exact for x (false for NaN and infinity).
