@@ -204,7 +204,9 @@ TYPED_TEST(Trig, SqrtNonnegIsStdSqrt) {
       ASSERT_TRUE(same(orient::detail::sqrt_nonneg(x), std::sqrt(x))) << static_cast<double>(x);
     }
   }
-  for (T x = std::numeric_limits<T>::denorm_min(); x < std::numeric_limits<T>::infinity();
+  // Bounded by the largest finite value: under -ffinite-math-only "x < infinity" is
+  // folded to true.
+  for (T x = std::numeric_limits<T>::denorm_min(); x <= std::numeric_limits<T>::max() / 2;
        x *= T(2)) {
     for (T y : {x, std::nextafter(x, T(0)), std::nextafter(x, T(1e30))}) {
       ASSERT_TRUE(same(orient::detail::sqrt_nonneg(y), std::sqrt(y))) << static_cast<double>(y);
