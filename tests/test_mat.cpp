@@ -294,6 +294,21 @@ TYPED_TEST(Mat, NearestRotationIsTheClosest) {
   EXPECT_TRUE(near_mat(nearest_rotation(mat3<T>::diagonal({3, 2, -5})),
                        mat3<T>::diagonal({1, -1, -1}), ulps<T>(8)));
   EXPECT_EQ(nearest_rotation(mat3<T>::diagonal({0, 0, 0})), mat3<T>());
+  // Scale-free down to the subnormals and up to the largest finite entries: a scaled
+  // rotation gives the rotation (1 / k overflowed for a subnormal largest entry k, so
+  // diag(1e-39f) gave NaN).
+  {
+    const mat3<T> rot = to_mat3(r.unit_quat());
+    for (T scale : {std::numeric_limits<T>::denorm_min() * T(4), std::numeric_limits<T>::min(),
+                    std::numeric_limits<T>::min() / T(3), std::numeric_limits<T>::max() / T(2)}) {
+      const mat3<T> d = mat3<T>::diagonal({scale, scale, scale});
+      EXPECT_TRUE(near_mat(nearest_rotation(d), mat3<T>(), ulps<T>(8))) << scale;
+      // Subnormal entries lose precision themselves: only the largest ones are exact.
+      if (scale >= std::numeric_limits<T>::min()) {
+        EXPECT_TRUE(near_mat(nearest_rotation(rot * scale), rot, ulps<T>(16))) << scale;
+      }
+    }
+  }
   mat3<T> nan_m;
   nan_m(2, 0) = std::numeric_limits<T>::quiet_NaN();
   EXPECT_TRUE(std::isnan(nearest_rotation(nan_m)(0, 0)));

@@ -143,7 +143,9 @@ template <class T>
 quat<T> nearest_rotation_quat(const mat3<T>& m_in) noexcept {
   const T k = max_abs_entries(m_in);
   if (k == T(0)) return quat<T>::identity();
-  const mat3<T> m = m_in * (T(1) / k);  // scale-free, and no overflow in K
+  // Scale-free, and no overflow in K. A division, not a product with 1/k, which overflows
+  // for a subnormal k (diag(1e-39f) gave NaN).
+  const mat3<T> m(m_in.c[0] / k, m_in.c[1] / k, m_in.c[2] / k);
   const T m00 = m(0, 0), m01 = m(0, 1), m02 = m(0, 2);
   const T m10 = m(1, 0), m11 = m(1, 1), m12 = m(1, 2);
   const T m20 = m(2, 0), m21 = m(2, 1), m22 = m(2, 2);

@@ -48,18 +48,22 @@ std::string show(const orient::quat<T>& q) {
 }
 
 inline long double err(long double a, long double b) { return std::fabs(a - b); }
+/// The larger error, NaN if either is (std::fmax drops a NaN, and then a NaN component would
+/// pass: "NaN anywhere fails" below needs it kept).
+inline long double worse(long double e, long double d) {
+  return std::isnan(e) || std::isnan(d) ? e + d : std::fmax(e, d);
+}
 template <class T>
 long double err(const orient::vec2<T>& a, const orient::vec2<T>& b) {
-  return std::fmax(err(a.x, b.x), err(a.y, b.y));
+  return worse(err(a.x, b.x), err(a.y, b.y));
 }
 template <class T>
 long double err(const orient::vec3<T>& a, const orient::vec3<T>& b) {
-  return std::fmax(std::fmax(err(a.x, b.x), err(a.y, b.y)), err(a.z, b.z));
+  return worse(worse(err(a.x, b.x), err(a.y, b.y)), err(a.z, b.z));
 }
 template <class T>
 long double err(const orient::vec4<T>& a, const orient::vec4<T>& b) {
-  return std::fmax(std::fmax(err(a.x, b.x), err(a.y, b.y)),
-                   std::fmax(err(a.z, b.z), err(a.w, b.w)));
+  return worse(worse(err(a.x, b.x), err(a.y, b.y)), worse(err(a.z, b.z), err(a.w, b.w)));
 }
 template <class T>
 long double err(const orient::quat<T>& a, const orient::quat<T>& b) {

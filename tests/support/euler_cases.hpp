@@ -69,11 +69,16 @@ lmat to_lmat(const orient::mat3<T>& m) {
     for (std::size_t j = 0; j < 3; ++j) r[i][j] = m(i, j);
   return r;
 }
-/// Largest entry-wise difference.
+/// The larger of e and d, NaN if d is NaN (std::fmax would drop a NaN difference, and an
+/// all-NaN matrix would then compare equal to anything).
+inline L max_or_nan(L e, L d) {
+  return std::isnan(d) || std::isnan(e) ? d + e : std::fmax(e, d);
+}
+/// Largest entry-wise difference (NaN if any entry differs by NaN).
 inline L max_diff(const lmat& a, const lmat& b) {
   L e = 0;
   for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j) e = std::fmax(e, std::fabs(a[i][j] - b[i][j]));
+    for (std::size_t j = 0; j < 3; ++j) e = max_or_nan(e, std::fabs(a[i][j] - b[i][j]));
   return e;
 }
 template <class T>
@@ -84,7 +89,7 @@ template <class T>
 L max_diff(const orient::mat4<T>& a, const orient::mat4<T>& b) {
   L e = 0;
   for (std::size_t i = 0; i < 4; ++i)
-    for (std::size_t j = 0; j < 4; ++j) e = std::fmax(e, std::fabs(L(a(i, j)) - L(b(i, j))));
+    for (std::size_t j = 0; j < 4; ++j) e = max_or_nan(e, std::fabs(L(a(i, j)) - L(b(i, j))));
   return e;
 }
 /// |a − b| entry-wise ≤ tol, printing both matrices otherwise.
