@@ -257,6 +257,32 @@ TYPED_TEST(QuatTest, AngleBetweenIsTheSmallestTurn) {
                    T(1e-9) * ulps(T(64))));
 }
 
+// "p and q need not be unit", at every scale: huge inputs whose squared norms overflow and
+// tiny ones whose products underflow give the unit inputs' angle (float: 1e20 gave NaN and
+// 1e-25 gave 0; double from 1e155 and 1e-160), each input scaled on its own.
+TYPED_TEST(QuatTest, AngleBetweenIsScaleFree) {
+  using T = TypeParam;
+  orient_test::rng<T> r(12);
+  const T big = std::numeric_limits<T>::max(), small = std::numeric_limits<T>::min();
+  const T scales[] = {T(1),           std::sqrt(big) * T(4), big / T(4),  std::sqrt(small) / T(4),
+                      small * T(0.5), small * T(16),         T(1) / T(3), T(3)};
+  for (int n = 0; n < 500; ++n) {
+    const quat<T> p = r.unit_quat();
+    const T a = r.uniform(T(0), pi_v<T>);
+    const quat<T> q = angle_axis(a, r.unit_vec3()) * p;
+    const T expected = angle_between(p, q);
+    for (T sp : scales) {
+      for (T sq : scales) {
+        ASSERT_TRUE(near(angle_between(p * sp, q * sq), expected, ulps(T(32)) * (T(1) + a)))
+            << static_cast<double>(sp) << " " << static_cast<double>(sq);
+      }
+    }
+  }
+  EXPECT_EQ(angle_between(quat<T>::from_xyzw(0, 0, 0, 0), quat<T>::identity()), T(0));
+  EXPECT_TRUE(std::isnan(angle_between(
+      quat<T>::from_xyzw(std::numeric_limits<T>::quiet_NaN(), 0, 0, 1), quat<T>::identity())));
+}
+
 // ---- rotation vector, log, exp, pow ----
 
 TYPED_TEST(QuatTest, RotationVectorRoundTrips) {

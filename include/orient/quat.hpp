@@ -350,8 +350,16 @@ vec3<T> axis(const quat<T>& q) noexcept {
 /// turn is twice that. No product cancels, so a tiny turn keeps its relative accuracy,
 /// also when the compiler fuses multiplies and adds (the quaternion product conj(p) * q
 /// would cancel there: its rounding error is the whole answer).
+/// Each input is first divided by its largest |component| (the angle does not change), so
+/// the norms and products neither overflow nor underflow for any finite non-zero input.
 template <class T>
-T angle_between(const quat<T>& p, const quat<T>& q) noexcept {
+T angle_between(const quat<T>& p_in, const quat<T>& q_in) noexcept {
+  const auto scaled = [](const quat<T>& v) {
+    const T m = std::fmax(std::fmax(std::fabs(v.x), std::fabs(v.y)),
+                          std::fmax(std::fabs(v.z), std::fabs(v.w)));
+    return m > T(0) ? v / m : v;  // zero stays zero; NaN and infinity give NaN below
+  };
+  const quat<T> p = scaled(p_in), q = scaled(q_in);
   const T np = norm(p), nq = norm(q);
   const quat<T> a = p * nq, b = (dot(p, q) < T(0) ? -q : q) * np;
   return T(4) * std::atan2(norm(a - b), norm(a + b));
