@@ -410,6 +410,45 @@ TYPED_TEST(QuatTest, LookRotationMapsZToForwardAndKeepsUp) {
   EXPECT_TRUE(same_rotation(look_rotation(vec3<T>{0, 0, 1}, y), quat<T>::identity(), ulps(T(2))));
 }
 
+// Up nearly parallel to forward: +z still maps to forward within a few ulps (the cross
+// product lost its direction to cancellation: 0.020 rad in float at 1e-6 rad), and +y
+// stays in up's half-plane while up is more than 16 ε from forward. Any lengths of up:
+// the parallel test overflowed or underflowed for |up| ~ 1e20 or 1e-23 (float), which
+// then ignored up (a 90° roll error).
+TYPED_TEST(QuatTest, LookRotationNearlyParallelUpAndAnyLength) {
+  using T = TypeParam;
+  using L = long double;
+  const auto vec_angle = [](vec3<T> a, vec3<T> b) {  // in long double
+    const vec3<L> al{a.x, a.y, a.z}, bl{b.x, b.y, b.z};
+    return std::atan2(length(cross(al, bl)), dot(al, bl));
+  };
+  orient_test::rng<T> r(19);
+  const T eps = std::numeric_limits<T>::epsilon();
+  const T lengths[] = {T(1), std::sqrt(std::numeric_limits<T>::max()) * T(4),
+                       std::sqrt(std::numeric_limits<T>::min()) / T(4), T(1e-3)};
+  for (int n = 0; n < 300; ++n) {
+    const vec3<T> f = r.unit_vec3();
+    const vec3<T> axis = normalize(cross(f, r.unit_vec3()));
+    for (T delta : {T(1e-1), T(1e-3), T(1e-5), T(3e-7), T(1e-7), T(64) * eps, T(17) * eps}) {
+      const vec3<T> up = angle_axis(delta, axis) * f;
+      for (T len : lengths) {
+        const quat<T> q = look_rotation(f * T(3), up * len);
+        ASSERT_LE(vec_angle(q * vec3<T>{0, 0, 1}, f), ulps(T(8))) << delta;
+        ASSERT_LE(std::fabs(norm(q) - T(1)), ulps(T(4)));
+        if (delta > T(16) * eps) {
+          ASSERT_GT(dot(q * vec3<T>{0, 1, 0}, up), T(0)) << delta << " " << len;
+        }
+      }
+    }
+  }
+  // A tiny or huge up is not ignored: the same rotation as the unit up.
+  const vec3<T> x{1, 0, 0}, z{0, 0, 1};
+  for (T len : lengths) {
+    EXPECT_TRUE(same_rotation(look_rotation(x, z * len), look_rotation(x, z), ulps(T(4)))) << len;
+  }
+  EXPECT_TRUE(same_rotation(look_rotation(x, vec3<T>{}), from_to(z, x), 0));
+}
+
 // ---- roll, pitch, yaw (08-18) ----
 
 TYPED_TEST(QuatTest, RollPitchYawInBothFrames) {

@@ -445,19 +445,24 @@ quat<T> from_to(vec3<T> u, vec3<T> v) noexcept {
 
 /// The rotation that turns +z to `forward` and +y as close to `up` as it can: x is
 /// normalize(cross(up, forward)), as GLM's quatLookAtLH. forward and up need not be unit.
-/// When forward is parallel to up, up says nothing: returns from_to(+z, forward).
-/// A zero forward: identity, ORIENT_ASSERT fires.
+/// When forward is parallel to up (within 8 ε), or up is zero, up says nothing: returns
+/// from_to(+z, forward). A zero forward: identity, ORIENT_ASSERT fires. Both are normalized
+/// first, so the parallel test does not depend on their lengths; the side vector is made
+/// orthogonal to forward (its cross product loses accuracy as up nears forward), so +z
+/// maps to forward within a few ulps at every angle between them.
 template <class T>
 std::optional<quat<T>> try_look_rotation(vec3<T> forward, vec3<T> up) noexcept {
   const std::optional<vec3<T>> f = try_normalize(forward);
   if (!f) return std::nullopt;
-  const vec3<T> side = cross(up, *f);
+  const std::optional<vec3<T>> u = try_normalize(up);
+  vec3<T> side = u ? cross(*u, *f) : vec3<T>{};
   const T eps = std::numeric_limits<T>::epsilon();
-  if (!(length_sq(side) > T(64) * eps * eps * length_sq(up))) {
+  if (!(length_sq(side) > T(64) * eps * eps)) {
     if (std::isnan(length_sq(side)))
       return quat<T>::identity() * std::numeric_limits<T>::quiet_NaN();
     return try_from_to(vec3<T>{T(0), T(0), T(1)}, *f);
   }
+  side = side - *f * dot(*f, side);  // Gram-Schmidt: exactly perpendicular to forward
   const vec3<T> x = normalize(side);
   const vec3<T> y = cross(*f, x);
   return normalize(detail::quat_from_rotation_columns(x, y, *f));
