@@ -301,6 +301,9 @@ TYPED_TEST(Mat, NearestRotationIsTheClosest) {
     const mat3<T> rot = to_mat3(r.unit_quat());
     for (T scale : {std::numeric_limits<T>::denorm_min() * T(4), std::numeric_limits<T>::min(),
                     std::numeric_limits<T>::min() / T(3), std::numeric_limits<T>::max() / T(2)}) {
+      if (scale < std::numeric_limits<T>::min() && !orient_test::subnormals_work<T>()) {
+        continue;  // flush-to-zero (-ffast-math): a subnormal scale is 0
+      }
       const mat3<T> d = mat3<T>::diagonal({scale, scale, scale});
       EXPECT_TRUE(near_mat(nearest_rotation(d), mat3<T>(), ulps<T>(8))) << scale;
       // Subnormal entries lose precision themselves: only the largest ones are exact.

@@ -273,6 +273,10 @@ TYPED_TEST(QuatTest, AngleBetweenIsScaleFree) {
     const T expected = angle_between(p, q);
     for (T sp : scales) {
       for (T sq : scales) {
+        if ((sp < std::numeric_limits<T>::min() || sq < std::numeric_limits<T>::min()) &&
+            !orient_test::subnormals_work<T>()) {
+          continue;  // flush-to-zero (-ffast-math): a subnormal scale is 0
+        }
         ASSERT_TRUE(near(angle_between(p * sp, q * sq), expected, ulps(T(32)) * (T(1) + a)))
             << static_cast<double>(sp) << " " << static_cast<double>(sq);
       }

@@ -204,10 +204,11 @@ TYPED_TEST(Trig, SqrtNonnegIsStdSqrt) {
       ASSERT_TRUE(same(orient::detail::sqrt_nonneg(x), std::sqrt(x))) << static_cast<double>(x);
     }
   }
-  // Bounded by the largest finite value: under -ffinite-math-only "x < infinity" is
-  // folded to true.
-  for (T x = std::numeric_limits<T>::denorm_min(); x <= std::numeric_limits<T>::max() / 2;
-       x *= T(2)) {
+  // Counted by exponent: under -ffast-math "x < infinity" is folded to true, and the
+  // subnormals are flushed to zero (so doubling denorm_min stays 0).
+  constexpr int lowest = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
+  for (int e = lowest; e < std::numeric_limits<T>::max_exponent; ++e) {
+    const T x = std::ldexp(T(1), e);
     for (T y : {x, std::nextafter(x, T(0)), std::nextafter(x, T(1e30))}) {
       ASSERT_TRUE(same(orient::detail::sqrt_nonneg(y), std::sqrt(y))) << static_cast<double>(y);
     }

@@ -72,6 +72,14 @@ long double err(const orient::quat<T>& a, const orient::quat<T>& b) {
 
 inline bool is_nan_err(long double e) { return std::isnan(e); }
 
+/// Whether this process computes with subnormal numbers: -ffast-math links code that sets
+/// flush-to-zero, and then a subnormal input reads as 0.
+template <class T>
+bool subnormals_work() {
+  volatile T tiny = std::numeric_limits<T>::denorm_min();
+  return tiny * T(2) > T(0);
+}
+
 /// |a − b| ≤ tol, componentwise (max norm). NaN anywhere fails.
 template <class A>
 ::testing::AssertionResult near(const A& a, const A& b, long double tol) {
