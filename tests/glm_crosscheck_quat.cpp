@@ -63,10 +63,10 @@ TYPED_TEST(GlmQuat, RotateVector) {
     const quat<T> q = r.unit_quat();
     const vec3<T> v = r.vec3(T(10));
     // glm's q * v rotates by q; v * q would rotate by the inverse (GLM-NOTES.md).
-    ASSERT_TRUE(near(q * v, from_glm(to_glm(q) * to_glm(v)), T(10) * ulps(T(8))));
-    ASSERT_TRUE(near(conjugate(q) * v, from_glm(to_glm(v) * to_glm(q)), T(10) * ulps(T(8))));
-    ASSERT_TRUE(
-        near(rotate(q, v), from_glm(glm::rotate(to_glm(q), to_glm(v))), T(10) * ulps(T(8))));
+    const long double tol = T(10) * ulps(T(8)) * orient_test::fast_math_slack;
+    ASSERT_TRUE(near(q * v, from_glm(to_glm(q) * to_glm(v)), tol));
+    ASSERT_TRUE(near(conjugate(q) * v, from_glm(to_glm(v) * to_glm(q)), tol));
+    ASSERT_TRUE(near(rotate(q, v), from_glm(glm::rotate(to_glm(q), to_glm(v))), tol));
   }
 }
 

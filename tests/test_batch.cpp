@@ -303,7 +303,8 @@ TYPED_TEST(Batch, EulerToQuatMatchesLongDouble) {
   const std::vector<orient::euler<T>> in = euler_inputs<T>(1017, false);
   long double worst = 0;
   for (batch_path path : paths) {
-    const long double tl = runs_lanes<T>(path) ? lanes_tol : any_tol;
+    const long double tl =
+        (runs_lanes<T>(path) ? lanes_tol : any_tol) * orient_test::fast_math_slack;
     for (std::size_t n : {std::size_t(0), std::size_t(1), std::size_t(7), std::size_t(9),
                           std::size_t(17), std::size_t(1017)}) {
       for (orient::axes ax : orient_test::all_axes) {

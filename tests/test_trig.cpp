@@ -28,7 +28,7 @@ TYPED_TEST_SUITE(Trig, orient_test::float_types, );
 // at least the reduced one), sin and cos within 1.5 ε absolute.
 template <class T>
 long double atan2_bound() {
-  return 2.0L;
+  return 2.0L * orient_test::fast_math_slack;
 }
 template <class T>
 long double sincos_bound() {
@@ -37,6 +37,11 @@ long double sincos_bound() {
 
 TYPED_TEST(Trig, Atan2WholeDomain) {
   using T = TypeParam;
+#if defined(ORIENT_TEST_FAST_MATH)
+  // long double is std::atan2 itself, which -ffast-math replaces by the x87 instruction;
+  // the relative errors near zero results are then not measurable here.
+  if (std::is_same_v<T, long double>) GTEST_SKIP() << "std::atan2 under -ffast-math";
+#endif
   using L = long double;
   orient_test::rng<T> r(81);
   L worst = 0;
@@ -78,8 +83,10 @@ TYPED_TEST(Trig, Atan2WholeDomain) {
           << static_cast<double>(y) << ", " << static_cast<double>(x);
       EXPECT_EQ(std::signbit(got), std::signbit(ref));
     }
-  EXPECT_TRUE(std::isnan(orient::detail::atan2(std::numeric_limits<T>::quiet_NaN(), T(1))));
-  EXPECT_TRUE(std::isnan(orient::detail::atan2(T(1), std::numeric_limits<T>::quiet_NaN())));
+  if (!ORIENT_DETAIL_FINITE_MATH) {  // -ffinite-math-only assumes there is no NaN
+    EXPECT_TRUE(std::isnan(orient::detail::atan2(std::numeric_limits<T>::quiet_NaN(), T(1))));
+    EXPECT_TRUE(std::isnan(orient::detail::atan2(T(1), std::numeric_limits<T>::quiet_NaN())));
+  }
   std::cout << "[measured] atan2 worst error: " << static_cast<double>(worst)
             << " eps (relative)\n";
 }
@@ -174,8 +181,12 @@ TYPED_TEST(Trig, SinCosWholeDomain) {
     for (T d : {T(0), std::nextafter(x, T(1e9)) - x, std::nextafter(x, T(-1e9)) - x})
       ASSERT_LE(check(x + d), sincos_bound<T>()) << k;
   }
-  // Beyond the reduction limit, NaN and infinity: the standard functions.
-  for (T x : {T(1e6), T(-3e7), std::numeric_limits<T>::max()}) ASSERT_LE(check(x), 1.0L);
+  // Beyond the reduction limit, NaN and infinity: the standard functions. (Under
+  // -ffast-math the long double reference takes the x87 fsin, whose range ends at 2^63.)
+  if (!ORIENT_DETAIL_FINITE_MATH) {
+    for (T x : {T(1e6), T(-3e7), std::numeric_limits<T>::max()}) ASSERT_LE(check(x), 1.0L);
+  }
+  if (ORIENT_DETAIL_FINITE_MATH) return;  // -ffinite-math-only assumes there is no NaN
   const auto nan = orient::detail::sincos(std::numeric_limits<T>::quiet_NaN());
   EXPECT_TRUE(std::isnan(nan.s) && std::isnan(nan.c));
   const auto inf = orient::detail::sincos(std::numeric_limits<T>::infinity());

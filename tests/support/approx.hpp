@@ -72,6 +72,14 @@ long double err(const orient::quat<T>& a, const orient::quat<T>& b) {
 
 inline bool is_nan_err(long double e) { return std::isnan(e); }
 
+/// The factor by which an error bound may grow under -ffast-math, where the compiler
+/// reorders sums (docs/build-configurations.md): 2, in the few tests that use it; 1 elsewhere.
+#if defined(ORIENT_TEST_FAST_MATH)
+inline constexpr long double fast_math_slack = 2.0L;
+#else
+inline constexpr long double fast_math_slack = 1.0L;
+#endif
+
 /// Whether this process computes with subnormal numbers: -ffast-math links code that sets
 /// flush-to-zero, and then a subnormal input reads as 0.
 template <class T>
