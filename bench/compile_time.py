@@ -46,6 +46,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from run_bench import cpu_model  # noqa: E402  (the same CPU line as the speed tables)
+
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 INCLUDE = os.path.join(REPO, "include")
 TYPICAL_DIR = os.path.join(REPO, "bench", "compile_time")
@@ -56,17 +59,6 @@ GLM_REF = "GLM reference"
 CHECK_LIMITS = {f"orient/{h}.hpp": 1.0 for h in (
     "quat", "vec", "mat3", "mat4", "convert", "interpolate", "euler", "angle", "rot2")}
 CHECK_LIMITS["orient/orient.hpp"] = 1.3
-
-
-def cpu_model():
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
 
 
 def compiler_version(cc):
