@@ -289,6 +289,48 @@ TYPED_TEST(QuatTest, AngleBetweenIsScaleFree) {
 
 // ---- rotation vector, log, exp, pow ----
 
+// log (and pow, exp(t log q)) of [±1, v] with v's components subnormal or tiny and not all
+// zero: the math has an answer, log = [ln|q|, atan2(|v|, w) v/|v|]. atan2(s, w)/s overflowed
+// for w < 0 (log(quatf::from_xyzw(1e-40f, 0, 0, -1)) gave (0, ∞, NaN, NaN)); and ln|q| for
+// |q| beyond the largest finite value, where |q| itself overflows, is still representable.
+TYPED_TEST(QuatTest, LogOfTinyAndHugeQuaternions) {
+  using T = TypeParam;
+  using L = long double;
+  orient_test::rng<T> r(23);
+  const int lowest = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
+  const auto pick = [&](int i) {
+    if (i % 4 == 0) return T(0);
+    const int e = lowest + static_cast<int>(r.engine()() % 40u);
+    return std::ldexp(r.uniform(T(-1), T(1)), e);
+  };
+  for (int n = 0; n < 3000; ++n) {
+    T x = pick(n), y = pick(n / 4), z = pick(n / 16);
+    if (x == 0 && y == 0 && z == 0) x = std::numeric_limits<T>::denorm_min();
+    const T w = n % 2 == 0 ? T(-1) : T(1);
+    const quat<T> q = quat<T>::from_xyzw(x, y, z, w);
+    const quat<T> l = log(q);
+    // The reference: the direction of v (scaled to avoid underflow) times atan2(|v|, w).
+    const L m = std::fmax(std::fabs(L(x)), std::fmax(std::fabs(L(y)), std::fabs(L(z))));
+    const L ux = L(x) / m, uy = L(y) / m, uz = L(z) / m;
+    const L len = std::sqrt(ux * ux + uy * uy + uz * uz);
+    const L angle = w < 0 ? L(pi_v<T>) : L(0);  // atan2(|v|, ±1) for a tiny |v|
+    const vec3<T> expected{T(ux / len * angle), T(uy / len * angle), T(uz / len * angle)};
+    ASSERT_TRUE(near(l.vec(), expected, ulps(T(8)) + std::numeric_limits<T>::min()))
+        << static_cast<double>(x) << " " << static_cast<double>(y) << " " << static_cast<double>(z)
+        << " " << static_cast<double>(w);
+    ASSERT_TRUE(std::isfinite(l.w)) << n;
+    const quat<T> p = pow(q, T(0.5));
+    ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) &&
+                std::isfinite(p.w))
+        << n;
+  }
+  // ln|q| beyond the largest finite |q|: ln(√2 max) = ln max + ln 2 / 2.
+  const T big = std::numeric_limits<T>::max();
+  const quat<T> l = log(quat<T>::from_xyzw(big, big, T(0), T(0)));
+  EXPECT_TRUE(near(l.w, T(std::log(L(big)) + std::log(L(2)) / 2), ulps(T(4)) * l.w));
+  EXPECT_TRUE(near(l.x, half_pi_v<T> / std::sqrt(T(2)), ulps(T(4))));
+}
+
 TYPED_TEST(QuatTest, RotationVectorRoundTrips) {
   using T = TypeParam;
   orient_test::rng<T> r(12);

@@ -393,8 +393,18 @@ template <class T>
 quat<T> log(const quat<T>& q) noexcept {
   const vec3<T> v = q.vec();
   const T s = length(v);
-  const T ln_norm = std::log(norm(q));
-  if (s > T(0)) return quat<T>(ln_norm, v * (std::atan2(s, q.w) / s));
+  T ln_norm = std::log(norm(q));
+  if (std::isinf(ln_norm) && std::isfinite(norm_sq(q * T(0)))) {
+    // |q| beyond the largest finite value (or 0): ln |q| = ln m + ln |q / m| with m the
+    // largest |component|, which is finite for every finite non-zero q.
+    const T m = std::fmax(std::fmax(std::fabs(q.x), std::fabs(q.y)),
+                          std::fmax(std::fabs(q.z), std::fabs(q.w)));
+    if (m > T(0)) ln_norm = std::log(m) + std::log(norm(q / m));
+  }
+  // The direction v/|v| first (normalize rescales a tiny v, whose |v| may itself be
+  // subnormal and short of bits), then the angle: atan2(s, w)/s overflows for a tiny s with
+  // w < 0 (q = [−1, 1e-40f x] gave (∞, NaN, NaN) for its vector part).
+  if (s > T(0)) return quat<T>(ln_norm, normalize(v) * std::atan2(s, q.w));
   if (q.w < T(0)) return quat<T>(ln_norm, {pi_v<T>, T(0), T(0)});
   return quat<T>(ln_norm, v);  // v = ±0 or NaN
 }
