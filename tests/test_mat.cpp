@@ -222,6 +222,19 @@ TYPED_TEST(Mat, CheckRotationSaysWhy) {
   EXPECT_TRUE(is_rotation(rot * (T(1) + tol / 8)));
   EXPECT_FALSE(is_rotation(rot * (T(1) + tol * 4)));
   EXPECT_TRUE(is_rotation(rot * T(1.01), T(0.05)));
+  // At every scale the shear is found first (the products overflowed or underflowed, and a
+  // sheared matrix times 1e20 or 1e-20 in float read as merely scaled), and the scale.
+  const mat3<T> shear = rot * mat3<T>::from_rows({1, T(0.1), 0}, {0, 1, 0}, {0, 0, 1});
+  const T big = std::sqrt(std::numeric_limits<T>::max()) * T(16);
+  const T small = std::sqrt(std::numeric_limits<T>::min()) / T(16);
+  for (T k : {big, small, T(1e-3), T(1e3)}) {
+    EXPECT_EQ(check_rotation(shear * k), matrix_defect::not_orthogonal) << k;
+    EXPECT_EQ(check_rotation(rot * k), matrix_defect::scaled) << k;
+  }
+  // A NaN or negative tolerance accepts nothing.
+  EXPECT_EQ(check_rotation(rot, std::numeric_limits<T>::quiet_NaN()), matrix_defect::non_finite);
+  EXPECT_EQ(check_rotation(rot, T(-1)), matrix_defect::non_finite);
+  EXPECT_FALSE(try_to_quat(rot, std::numeric_limits<T>::quiet_NaN()).has_value());
 }
 
 template <class T>

@@ -216,21 +216,22 @@ enum class matrix_defect {
 /// Checks that m is a rotation: every column of unit length and every pair of columns
 /// perpendicular, each to within tol (|cᵢ·cᵢ − 1| ≤ tol, |cᵢ·cⱼ| ≤ tol |cᵢ||cⱼ|), and
 /// determinant +1. Returns the first defect found, in the order of matrix_defect; a zero
-/// column counts as scaled. The default tol is tolerance<T>::rotation (1e-4 for float,
-/// 1e-9 for double): a product of a few hundred rotations still passes.
+/// column counts as scaled. The perpendicularity test is on the normalized columns, so it
+/// holds at every scale (a sheared matrix times 1e20 or 1e-20 is not_orthogonal, not
+/// scaled). A NaN or negative tol accepts nothing: every matrix is then non_finite. The
+/// default tol is tolerance<T>::rotation (1e-4 for float, 1e-9 for double): a product of a
+/// few hundred rotations still passes.
 template <class T>
 matrix_defect check_rotation(const mat3<T>& m, T tol = tolerance<T>::rotation) noexcept {
-  if (!detail::all_finite(m)) return matrix_defect::non_finite;
-  const T n0 = length_sq(m.c[0]), n1 = length_sq(m.c[1]), n2 = length_sq(m.c[2]);
-  if (n0 == T(0) || n1 == T(0) || n2 == T(0)) return matrix_defect::scaled;
-  const auto skew = [tol](vec3<T> a, vec3<T> b, T na, T nb) {
-    const T d = dot(a, b);
-    return d * d > tol * tol * na * nb;
-  };
-  if (skew(m.c[0], m.c[1], n0, n1) || skew(m.c[0], m.c[2], n0, n2) ||
-      skew(m.c[1], m.c[2], n1, n2)) {
+  if (!(tol >= T(0)) || !detail::all_finite(m)) return matrix_defect::non_finite;
+  const std::optional<vec3<T>> u0 = try_normalize(m.c[0]), u1 = try_normalize(m.c[1]),
+                               u2 = try_normalize(m.c[2]);
+  if (!u0 || !u1 || !u2) return matrix_defect::scaled;
+  if (std::fabs(dot(*u0, *u1)) > tol || std::fabs(dot(*u0, *u2)) > tol ||
+      std::fabs(dot(*u1, *u2)) > tol) {
     return matrix_defect::not_orthogonal;
   }
+  const T n0 = length_sq(m.c[0]), n1 = length_sq(m.c[1]), n2 = length_sq(m.c[2]);
   if (std::fabs(n0 - T(1)) > tol || std::fabs(n1 - T(1)) > tol || std::fabs(n2 - T(1)) > tol) {
     return matrix_defect::scaled;
   }
