@@ -218,6 +218,19 @@ TYPED_TEST(Angle, DeltaAngleIsTheShortWay) {
     ASSERT_LT(dd, T(180));
   }
   EXPECT_EQ(delta_angle_deg(T(0), T(180)), T(-180));  // a half turn goes the negative way
+  // Finite angles whose difference overflows: still the turn between them, in range, not
+  // NaN (delta_angle(-3e38f, 3e38f) was NaN, and move_towards_angle with it).
+  const T big = std::numeric_limits<T>::max();
+  for (T a0 : {-big, big * T(-0.9), -big / T(3)}) {
+    for (T a1 : {big, big * T(0.9)}) {
+      const T d = delta_angle(a0, a1);
+      ASSERT_TRUE(d >= -pi_v<T> && d < pi_v<T>) << static_cast<double>(a0);
+      EXPECT_EQ(d, wrap_rad(wrap_rad(a1) - wrap_rad(a0)));
+      const T dd = delta_angle_deg(a0, a1);
+      ASSERT_TRUE(dd >= T(-180) && dd < T(180)) << static_cast<double>(a0);
+      EXPECT_FALSE(std::isnan(move_towards_angle(a0, a1, T(1))));
+    }
+  }
 }
 
 TYPED_TEST(Angle, LerpAngleEndpointsAndNoRewrap) {

@@ -336,6 +336,19 @@ TYPED_TEST(Interpolate, NlerpEndpointsSignAndCorners) {
               tol<T>::unit);
     // Extrapolation never hits zero.
     ASSERT_TRUE(all_finite(orient::nlerp(p.a, -p.a, T(2))));
+    // Never NaN for t in any range: up to the largest finite t, where (1 − t) q0 + t q1
+    // overflowed (nlerp(a, b, FLT_MAX) was NaN); far out the result is the direction of
+    // q1' − q0.
+    for (T t : {T(1e6), -T(1e6), std::numeric_limits<T>::max(), std::numeric_limits<T>::lowest()}) {
+      const quat<T> n = orient::nlerp(p.a, p.b, t);
+      ASSERT_TRUE(all_finite(n)) << static_cast<double>(t);
+      ASSERT_LE(orient_test::norm_error(n), tol<T>::unit);
+    }
+    const quat<T> far = orient::nlerp(p.a, p.b, std::numeric_limits<T>::max());
+    const quat<T> dir = orient::normalize(shortest(p.a, p.b) - p.a);
+    if (orient::norm(shortest(p.a, p.b) - p.a) > T(0.01)) {
+      ASSERT_TRUE(orient_test::near(far, dir, orient_test::ulps(T(64))));
+    }
   }
 }
 

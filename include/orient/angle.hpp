@@ -51,17 +51,26 @@ T wrap_rad(T x) noexcept {
 }
 
 /// The signed short-way turn from a0 to a1 in radians: wrap_rad(a1 − a0) ∈ [−π, π).
-/// A half turn gives −π. a1 − a0 is rounded once before the exact wrap.
+/// A half turn gives −π. a1 − a0 is rounded once before the exact wrap; where it overflows
+/// (finite angles near the largest value) each angle is wrapped first, so the result is
+/// still the turn between them, never NaN.
 template <class T, enable_if_floating_t<T> = 0>
 T delta_angle(T a0, T a1) noexcept {
-  return wrap_rad(a1 - a0);
+  const T d = a1 - a0;
+  if (std::isinf(d) && std::isfinite(a0) && std::isfinite(a1))
+    return wrap_rad(wrap_rad(a1) - wrap_rad(a0));
+  return wrap_rad(d);
 }
 
 /// The signed short-way turn from a0 to a1 in degrees: wrap_deg(a1 − a0) ∈ [−180, 180).
-/// delta_angle_deg(170, −170) = 20; delta_angle_deg(45, 495) = 90.
+/// delta_angle_deg(170, −170) = 20; delta_angle_deg(45, 495) = 90. As delta_angle where
+/// a1 − a0 overflows.
 template <class T, enable_if_floating_t<T> = 0>
 T delta_angle_deg(T a0, T a1) noexcept {
-  return wrap_deg(a1 - a0);
+  const T d = a1 - a0;
+  if (std::isinf(d) && std::isfinite(a0) && std::isfinite(a1))
+    return wrap_deg(wrap_deg(a1) - wrap_deg(a0));
+  return wrap_deg(d);
 }
 
 /// The lecture's Θt = a0 + t·delta_angle(a0, a1) (08-27), radians: t = 0 gives a0, t = 1

@@ -263,8 +263,7 @@ constexpr T dot_pairs(const quat<T>& a, const quat<T>& b) noexcept {
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE quat<T> nlerp_generic(const quat<T>& q0, const quat<T>& q1,
                                                   T t) noexcept {
-  const T b = t * std::copysign(T(1), dot_pairs(q0, q1) + T(0));  // −t when dot < 0; no jump
-  const T a = T(1) - t;
+  const auto [a, b] = nlerp_weights(t, dot_pairs(q0, q1));
   const quat<T> m = quat<T>::from_xyzw(a * q0.x + b * q1.x, a * q0.y + b * q1.y,
                                        a * q0.z + b * q1.z, a * q0.w + b * q1.w);
   const T n2 = dot_pairs(m, m);
