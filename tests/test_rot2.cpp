@@ -169,6 +169,27 @@ TYPED_TEST(Rot2, NormalizeAndTryNormalize) {
   EXPECT_TRUE(std::isnan(orient::normalize(rot2<T>(nan, T(1))).re));
 }
 
+// slerp and nlerp never give NaN for finite inputs and any finite t: t θ and (1 − t) r0 + t r1
+// overflowed for t near the largest value (slerp(.., FLT_MAX) was NaN).
+TYPED_TEST(Rot2, HugeTGivesARotation) {
+  using T = TypeParam;
+  orient_test::rng<T> r(606);
+  for (int i = 0; i < 500; ++i) {
+    const rot2<T> a = rot2<T>::from_angle(r.uniform(-orient::pi_v<T>, orient::pi_v<T>));
+    const rot2<T> b = rot2<T>::from_angle(r.uniform(-orient::pi_v<T>, orient::pi_v<T>));
+    for (T t :
+         {std::numeric_limits<T>::max(), std::numeric_limits<T>::lowest(), T(1e30), T(-1e7)}) {
+      const rot2<T> s = orient::slerp(a, b, t), n = orient::nlerp(a, b, t);
+      ASSERT_TRUE(std::isfinite(s.re) && std::isfinite(s.im)) << static_cast<double>(t);
+      ASSERT_TRUE(std::isfinite(n.re) && std::isfinite(n.im)) << static_cast<double>(t);
+      ASSERT_LE(std::fabs(static_cast<long double>(s.re * s.re + s.im * s.im) - 1),
+                orient_test::ulps(T(8)));
+      ASSERT_LE(std::fabs(static_cast<long double>(n.re * n.re + n.im * n.im) - 1),
+                orient_test::ulps(T(8)));
+    }
+  }
+}
+
 TYPED_TEST(Rot2, SlerpIsConstantSpeedTheShortWay) {
   using T = TypeParam;
   orient_test::rng<T> r(605);

@@ -134,7 +134,14 @@ T angle_between(const rot2<T>& r0, const rot2<T>& r1) noexcept {
 template <class T>
 rot2<T> slerp(const rot2<T>& r0, const rot2<T>& r1, detail::non_deduced_t<T> t) noexcept {
   if (t == T(1)) return r1;
-  return rot2<T>::from_angle(t * angle_between(r0, r1)) * r0;
+  const T theta = angle_between(r0, r1);
+  T turn = t * theta;
+  if (std::isinf(turn) && std::isfinite(t) && std::isfinite(theta)) {
+    // t θ overflows (t near the largest value): the same turn modulo 2π, from t modulo the
+    // period 2π/θ (exact), so the result is a rotation, not NaN.
+    turn = std::fmod(t, two_pi_v<T> / theta) * theta;
+  }
+  return rot2<T>::from_angle(turn) * r0;
 }
 
 /// Normalized linear interpolation normalize((1 − t)·r0 + t·r1): the short way, faster
@@ -143,8 +150,10 @@ rot2<T> slerp(const rot2<T>& r0, const rot2<T>& r1, detail::non_deduced_t<T> t) 
 /// midpoint), and it jumps from r0 to r1 there. Inputs need not be unit. NaN in, NaN out.
 template <class T>
 rot2<T> nlerp(const rot2<T>& r0, const rot2<T>& r1, detail::non_deduced_t<T> t) noexcept {
-  const T a = T(1) - t;
-  const rot2<T> m(a * r0.re + t * r1.re, a * r0.im + t * r1.im);
+  // For |t| > 1 both weights divided by |t| (the same direction; no overflow for any t).
+  T a = T(1) - t, b = t;
+  if (std::fabs(t) > T(1)) a = a / std::fabs(t), b = b / std::fabs(t);
+  const rot2<T> m(a * r0.re + b * r1.re, a * r0.im + b * r1.im);
   if (auto u = try_normalize(m)) return *u;
   return rot2<T>(T(0), T(1)) * normalize(r0);
 }
