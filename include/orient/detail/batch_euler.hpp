@@ -17,7 +17,7 @@ namespace orient::detail::batch {
 
 // Each lane holds one conversion: the half angles in double lanes (float input widened),
 // reduced by π/2 and through the sin and cos polynomials of the input type (lanes.hpp's
-// sincos_half, which detail/euler_simd.hpp runs on one conversion per register), then
+// sincos_half), then
 // euler.hpp's two products, lane-wise. A block with an angle beyond |a/2| ≤ 1e5, infinity
 // or NaN goes through the scalar function.
 

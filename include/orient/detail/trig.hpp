@@ -134,8 +134,7 @@ sin_cos<T> sincos_libm(T x) noexcept {
 /// compile selects here as jumps, 9 per Euler conversion, which angles that do not repeat
 /// mispredict (to_quat(rpy) at -O2 over 10⁶ random angles: float 25-28 -> 15-19 ns, double
 /// 30 -> 25-26 with g++; over 1,024 repeated ones, whose pattern the predictor learns,
-/// 3-10% slower with g++). A table of the two values instead would stop the AVX-512 loop
-/// of half_sincos_exact from vectorizing (5.7 -> 23 ns).
+/// 3-10% slower with g++).
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE sin_cos<T> sincos_quadrant(T r, int quadrant) noexcept {
   using P = trig_poly<T>;
