@@ -321,7 +321,16 @@ TYPED_TEST(Euler, RpyIsZxy) {
       EXPECT_TRUE(orient_test::near_mat(to_mat3(a, f), to_mat3(e, axes::zxy, f), 0));
     }
     EXPECT_EQ(to_rpy(q), to_rpy(q, frame::world));  // world space by default (08-18)
+#if defined(__FMA__)
+    // With FMA contraction the two inlined copies may round differently (an ulp).
+    const rpy<T> via_m = to_rpy(to_mat3(q)), via_q = to_rpy(to_quat(to_mat3(q)));
+    EXPECT_LE(std::fabs(static_cast<long double>(wrap_rad(via_m.roll - via_q.roll))) +
+                  std::fabs(static_cast<long double>(via_m.pitch - via_q.pitch)) +
+                  std::fabs(static_cast<long double>(wrap_rad(via_m.yaw - via_q.yaw))),
+              ulps<T>(16));
+#else
     EXPECT_EQ(to_rpy(to_mat3(q)), to_rpy(to_quat(to_mat3(q))));
+#endif
   }
 }
 
@@ -527,7 +536,6 @@ TEST(EulerFloat, HalfAnglesAllSequences) {
   std::cout << "[measured] float euler -> quat " << static_cast<double>(poly) << " rad\n";
 }
 
-
 // Quaternion -> Euler by its fast paths (float: the three atan2 on SSE2 lanes; double:
 // the lock test after all three) against the plain code (extrinsic_from_quat's lanes =
 // false), all 12 sequences, both lock rules (zero_first, for frame::object): the same
@@ -657,9 +665,20 @@ TEST(EulerSse2Lanes, ScalarBitsAllSequences) {
         EXPECT_FALSE((detail::extrinsic_to_quat_sse2<I, J, K>(bad, 0.5f, 1.0f, q)));
         EXPECT_FALSE((detail::extrinsic_to_quat_sse2<I, J, K>(0.5f, 1.0f, bad, q)));
         EXPECT_EQ(q.w, 1.0f);  // untouched
-        // The public path: the scalar code's result.
-        EXPECT_TRUE(orient_test::same_value(detail::euler_to_quat<I, J, K>(0.5f, bad, 1.0f),
-                                            detail::extrinsic_to_quat<I, J, K>(0.5f, bad, 1.0f)));
+        // The public path: the scalar code's result (with FMA contraction, two inlined copies
+        // of it may be contracted differently: within its 4 ε then).
+        const quat<float> pub = detail::euler_to_quat<I, J, K>(0.5f, bad, 1.0f);
+        const quat<float> sca = detail::extrinsic_to_quat<I, J, K>(0.5f, bad, 1.0f);
+#if defined(__FMA__)
+        if (std::isfinite(bad)) {
+          EXPECT_TRUE(orient_test::near(pub, sca, ulps<float>(4)) ||
+                      orient_test::near(pub, -sca, ulps<float>(4)));
+        } else {
+          EXPECT_TRUE(orient_test::same_value(pub, sca));
+        }
+#else
+        EXPECT_TRUE(orient_test::same_value(pub, sca));
+#endif
       });
     }
   }
