@@ -258,9 +258,10 @@ ORIENT_DETAIL_ALWAYS_INLINE quat<T> divide_by_length(const quat<T>& q, T n2) noe
 
 /// q / |q|, robust to very small and very large q; each component within 1.5 ε of the
 /// exact quotient, and within 3 ulps of its own value (measured over 2·10⁶ random inputs:
-/// 2.5 ulps float, 2.95 double, at components just above a power of two; tested). A zero quaternion has no direction: returns the identity and
-/// ORIENT_ASSERT fires. NaN or infinity in, NaN out. The fast path is one range compare,
-/// the square-root instruction and a division, as short as GLM's normalize.
+/// 2.5 ulps float, 2.95 double, at components just above a power of two; tested). A zero quaternion
+/// has no direction: returns the identity and ORIENT_ASSERT fires. NaN or infinity in, NaN out. The
+/// fast path is one range compare, the square-root instruction and a division, as short as GLM's
+/// normalize.
 template <class T>
 ORIENT_DETAIL_ALWAYS_INLINE quat<T> normalize(const quat<T>& q) noexcept {
   const T n2 = norm_sq(q);
@@ -351,11 +352,16 @@ vec3<T> axis(const quat<T>& q) noexcept {
 /// turn is twice that. No product cancels, so a tiny turn keeps its relative accuracy,
 /// also when the compiler fuses multiplies and adds (the quaternion product conj(p) * q
 /// would cancel there: its rounding error is the whole answer).
-/// Each input is first divided by its largest |component| (the angle does not change), so
-/// the norms and products neither overflow nor underflow for any finite non-zero input.
+/// An input of squared norm outside [√min, √max] (tiny or huge) is first divided by its
+/// largest |component| (the angle does not change), so the norms and products neither
+/// overflow nor underflow for any finite non-zero input; other inputs are used as they are.
 template <class T>
 T angle_between(const quat<T>& p_in, const quat<T>& q_in) noexcept {
   const auto scaled = [](const quat<T>& v) {
+    const T n2 = norm_sq(v);
+    if (n2 >= std::sqrt(std::numeric_limits<T>::min()) &&
+        n2 <= std::sqrt(std::numeric_limits<T>::max()))
+      return v;
     const T m = std::fmax(std::fmax(std::fabs(v.x), std::fabs(v.y)),
                           std::fmax(std::fabs(v.z), std::fabs(v.w)));
     return m > T(0) ? v / m : v;  // zero stays zero; NaN and infinity give NaN below
