@@ -13,11 +13,11 @@ struct typical_result {
 };
 
 // Declared first so the definition is an ordinary external, non-inline function.
-typical_result typical_use(float roll, float pitch, float yaw, orient::vec3f v,
-                           orient::quatf other, float t);
+typical_result typical_use(float roll, float pitch, float yaw, orient::vec3f v, orient::quatf other,
+                           float t);
 
-typical_result typical_use(float roll, float pitch, float yaw, orient::vec3f v,
-                           orient::quatf other, float t) {
+typical_result typical_use(float roll, float pitch, float yaw, orient::vec3f v, orient::quatf other,
+                           float t) {
   const orient::quatf q = orient::to_quat(orient::rpyf{roll, pitch, yaw}, orient::frame::world);
   const orient::vec3f rotated = q * v;
   const orient::quatf blended = orient::slerp(q, other, t);

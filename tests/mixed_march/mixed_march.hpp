@@ -4,7 +4,6 @@
 // scaffolding instantiates no template in both case units.
 
 #include <cstddef>
-
 #include <orient/batch.hpp>
 #include <orient/euler.hpp>
 #include <orient/mat3.hpp>
@@ -17,10 +16,10 @@ namespace mixed_march {
 template <class T>
 struct typed_inputs {
   std::size_t n = 0;
-  const orient::quat<T>* q0 = nullptr;  // unit; a share near gimbal lock (zxy)
-  const orient::quat<T>* q1 = nullptr;  // unit; a share equal, near or opposite to q0
-  const orient::quat<T>* q2 = nullptr;  // unit
-  const orient::quat<T>* q3 = nullptr;  // unit
+  const orient::quat<T>* q0 = nullptr;     // unit; a share near gimbal lock (zxy)
+  const orient::quat<T>* q1 = nullptr;     // unit; a share equal, near or opposite to q0
+  const orient::quat<T>* q2 = nullptr;     // unit
+  const orient::quat<T>* q3 = nullptr;     // unit
   const orient::quat<T>* raw = nullptr;    // any length from tiny to huge
   const orient::quat<T>* small = nullptr;  // arguments of exp
   const orient::vec3<T>* v0 = nullptr;
@@ -49,14 +48,14 @@ struct sink {
 }  // namespace mixed_march
 
 // The functions of one case unit; each unit defines them in its own namespace.
-#define MIXED_MARCH_DECLARE(ns)                                                  \
-  namespace ns {                                                                 \
-  /* orient::active_batch_path() as seen from this unit. */                      \
-  orient::batch_path active_path() noexcept;                                     \
-  /* The instruction-set and math macros this unit was compiled with. */         \
-  const char* target_macros() noexcept;                                          \
-  /* Every case on every input, in a fixed order, into out. */                   \
-  void run_all(const mixed_march::inputs& in, const mixed_march::sink& out);     \
+#define MIXED_MARCH_DECLARE(ns)                                              \
+  namespace ns {                                                             \
+  /* orient::active_batch_path() as seen from this unit. */                  \
+  orient::batch_path active_path() noexcept;                                 \
+  /* The instruction-set and math macros this unit was compiled with. */     \
+  const char* target_macros() noexcept;                                      \
+  /* Every case on every input, in a fixed order, into out. */               \
+  void run_all(const mixed_march::inputs& in, const mixed_march::sink& out); \
   }
 
 MIXED_MARCH_DECLARE(baseline_tu)

@@ -9,9 +9,8 @@
 #endif
 
 #include <cstddef>
-#include <type_traits>
-
 #include <orient/orient.hpp>
+#include <type_traits>
 
 #include "mixed_march.hpp"
 
@@ -119,7 +118,8 @@ void run_typed(const mixed_march::typed_inputs<T>& in, const mixed_march::sink& 
     put_scalar(s, "angle_between", "", orient::angle_between(in.q0[i], in.q1[i]));
   for (std::size_t i = 0; i < n; ++i)
     put_quat(s, "look_rotation", "", orient::look_rotation(in.v0[i], in.v1[i]));
-  for (std::size_t i = 0; i < n; ++i) put_quat(s, "from_to", "", orient::from_to(in.v0[i], in.v1[i]));
+  for (std::size_t i = 0; i < n; ++i)
+    put_quat(s, "from_to", "", orient::from_to(in.v0[i], in.v1[i]));
 
   // Interpolation.
   for (std::size_t i = 0; i < n; ++i)

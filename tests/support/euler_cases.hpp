@@ -71,9 +71,7 @@ lmat to_lmat(const orient::mat3<T>& m) {
 }
 /// The larger of e and d, NaN if d is NaN (std::fmax would drop a NaN difference, and an
 /// all-NaN matrix would then compare equal to anything).
-inline L max_or_nan(L e, L d) {
-  return std::isnan(d) || std::isnan(e) ? d + e : std::fmax(e, d);
-}
+inline L max_or_nan(L e, L d) { return std::isnan(d) || std::isnan(e) ? d + e : std::fmax(e, d); }
 /// Largest entry-wise difference (NaN if any entry differs by NaN).
 inline L max_diff(const lmat& a, const lmat& b) {
   L e = 0;
